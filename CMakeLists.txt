@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(puppet VERSION 0.1.0 LANGUAGES C CXX)
+
+# One build for everything. PUPPET_RUNTIME_ONLY builds the dependency-free runtime
+# alone (boards, cross toolchains): no desktop library is searched for or needed.
+option(PUPPET_RUNTIME_ONLY "Build only the fixed-point runtime" OFF)
+option(PUPPET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PUPPET_BUILD_TESTS "Build the Catch2 tests" ON)
+option(PUPPET_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(PuppetCompileOptions)
+
+if(PUPPET_BUILD_TESTS)
+  enable_testing()
+endif()
+
+add_subdirectory(runtime)
+
+if(NOT PUPPET_RUNTIME_ONLY)
+  include(PuppetDependencies)
+  add_subdirectory(formats)
+  add_subdirectory(trainer)
+  add_subdirectory(drivers)
+  add_subdirectory(models)
+endif()
+
+if(PUPPET_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

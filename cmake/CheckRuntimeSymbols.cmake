@@ -1,0 +1,21 @@
+# Fails when the runtime library needs any symbol other than memcpy, memset and memmove
+# (and the ARM EABI integer helpers, which libgcc provides on every ARM target).
+execute_process(COMMAND ${NM} -u ${LIB} OUTPUT_VARIABLE undefined RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${LIB}")
+endif()
+string(REGEX MATCHALL "[^ \t\n]+\n" lines "${undefined}")
+set(bad "")
+foreach(line ${lines})
+  string(STRIP "${line}" sym)
+  if(sym MATCHES "^(U|memcpy|memset|memmove|__aeabi_(u?idiv|u?idivmod|uldivmod|ldivmod|llsl|llsr|lasr|lmul|memcpy[48]?|memset[48]?|memmove[48]?|memclr[48]?))$")
+    continue()
+  endif()
+  if(sym MATCHES ":$")  # archive member headers
+    continue()
+  endif()
+  list(APPEND bad "${sym}")
+endforeach()
+if(bad)
+  message(FATAL_ERROR "runtime library ${LIB} needs forbidden symbols: ${bad}")
+endif()

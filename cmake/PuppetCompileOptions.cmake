@@ -1,0 +1,22 @@
+# Warnings as errors everywhere; sanitizers for the CI configuration.
+add_library(puppet_warnings INTERFACE)
+target_compile_options(puppet_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Werror)
+# The fixed-point runtime also refuses silent narrowing: a lost bit there is a wrong pose.
+add_library(puppet_runtime_warnings INTERFACE)
+target_link_libraries(puppet_runtime_warnings INTERFACE puppet_warnings)
+target_compile_options(puppet_runtime_warnings INTERFACE -Wconversion -Wsign-conversion)
+
+add_library(puppet_sanitizers INTERFACE)
+if(PUPPET_SANITIZE)
+  target_compile_options(puppet_sanitizers INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function)
+  # once ASan instruments it; the plain build keeps the warning.
+  target_compile_options(puppet_warnings INTERFACE -Wno-maybe-uninitialized)
+  target_link_options(puppet_sanitizers INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Desktop code (formats, trainer, drivers, tests) takes both.
+add_library(puppet_desktop_options INTERFACE)
+target_link_libraries(puppet_desktop_options INTERFACE puppet_warnings puppet_sanitizers)

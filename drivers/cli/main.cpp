@@ -1,0 +1,24 @@
+// puppet-run: the deployment tool. It builds without the trainer's dependencies.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "puppet/puppet.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"puppet-run: drive a puppet model from a Kinect or a recording"};
+  app.set_version_flag("--version", std::string("puppet-run ") + PUPPET_VERSION +
+                                        " (runtime " + puppet_version_string() + ")");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "puppet-run: %s\n", e.what());
+    return 1;
+  }
+  if (argc == 1) std::fputs(app.help().c_str(), stdout);
+  return 0;
+}

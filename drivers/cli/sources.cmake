@@ -1,0 +1,1 @@
+# target_sources(puppet-run PRIVATE ...)

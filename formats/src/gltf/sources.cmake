@@ -1,0 +1,1 @@
+# Sources of the gltf format: target_sources(puppet_formats PRIVATE ...)

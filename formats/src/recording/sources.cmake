@@ -1,0 +1,1 @@
+# Sources of the recording format: target_sources(puppet_formats PRIVATE ...)

@@ -1,0 +1,1 @@
+# the sample generator's targets

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package puppet needs, only when it is missing.
+#   scripts/setup.sh           desktop build: trainer, drivers, tests
+#   scripts/setup.sh --cross   adds the cross toolchains and emulators (issue: toolchains)
+#   scripts/setup.sh --fuzz    adds clang and its fuzzer runtime
+# Idempotent and non-interactive; safe to run on every build.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libceres-dev libsvm-dev
+  catch2
+  libusb-1.0-0-dev umockdev libumockdev-dev
+  libtinygltf-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+  libcairo2-dev
+)
+for arg in "$@"; do
+  case "$arg" in
+    --cross) packages+=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gcc-arm-none-eabi
+                        libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev qemu-user qemu-system-arm) ;;
+    --fuzz)  packages+=(clang libclang-rt-14-dev) ;;
+    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    *) echo "setup.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
+  esac
+done
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then
+  sudo=()
+elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+  sudo=(sudo -n)
+else
+  echo "setup: these packages are missing: ${missing[*]}" >&2
+  echo "setup: installing them needs root; run this script as root or give this user sudo" >&2
+  exit 1
+fi
+
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -qq
+"${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,52 @@
+# Catch2 v2 (Debian's catch2 2.13). One executable per test file; ctest runs each.
+# Tests that read ../shared/data carry the label `realdata` and exit 77 (ctest: skipped,
+# with a message) when that folder is absent.
+if(PUPPET_RUNTIME_ONLY)
+  find_package(Catch2 2 REQUIRED PATHS /usr/lib/cmake/Catch2 NO_CMAKE_FIND_ROOT_PATH)
+else()
+  find_package(Catch2 2 REQUIRED)
+endif()
+
+get_filename_component(PUPPET_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+set(PUPPET_FIXTURES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+
+add_library(puppet_test_main STATIC support/test_main.cpp support/test_paths.cpp)
+target_include_directories(puppet_test_main PUBLIC support)
+target_link_libraries(puppet_test_main PUBLIC Catch2::Catch2)
+target_compile_definitions(puppet_test_main PRIVATE
+  PUPPET_SHARED_DATA_DIR="${PUPPET_SHARED_DATA_DIR}"
+  PUPPET_FIXTURES_DIR="${PUPPET_FIXTURES_DIR}"
+  PUPPET_BINARY_DIR="${PROJECT_BINARY_DIR}")
+if(NOT PUPPET_RUNTIME_ONLY)
+  target_link_libraries(puppet_test_main PRIVATE puppet_desktop_options)
+endif()
+
+# puppet_add_test(NAME SOURCES a.cpp ... LIBS lib ... [REALDATA] [LABELS l ...])
+function(puppet_add_test name)
+  cmake_parse_arguments(T "REALDATA" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE puppet_test_main ${T_LIBS})
+  if(NOT PUPPET_RUNTIME_ONLY)
+    target_link_libraries(${name} PRIVATE puppet_desktop_options)
+  endif()
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  set(labels ${T_LABELS})
+  set(args "")
+  if(T_REALDATA)
+    list(APPEND labels realdata)
+    set(args --require-shared-data)
+  endif()
+  add_test(NAME ${name} COMMAND ${name} ${args})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "${labels}")
+endfunction()
+
+if(NOT PUPPET_RUNTIME_ONLY)
+  foreach(dir formats trainer drivers cli)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/runtime/CMakeLists.txt)
+  add_subdirectory(runtime)
+endif()

@@ -1,0 +1,1 @@
+puppet_add_test(test_skeleton SOURCES test_forward_kinematics.cpp LIBS puppet_trainer)

@@ -1,0 +1,15 @@
+# The desktop trainer: skeleton math, matching, fitting, classification, export.
+# Depends on the runtime (it writes what the runtime reads), formats, Eigen, Ceres, libsvm.
+add_library(puppet_trainer STATIC)
+target_include_directories(puppet_trainer PUBLIC src)
+target_link_libraries(puppet_trainer PUBLIC puppet_formats puppet_runtime Eigen3::Eigen
+                                      PRIVATE puppet_desktop_options)
+foreach(part skeleton)
+  include(src/${part}/sources.cmake OPTIONAL)
+endforeach()
+
+add_executable(puppet-train cli/main.cpp)
+include(cli/sources.cmake OPTIONAL)
+target_link_libraries(puppet-train PRIVATE puppet_trainer CLI11::CLI11 nlohmann_json::nlohmann_json
+                                           puppet_desktop_options)
+target_compile_definitions(puppet-train PRIVATE PUPPET_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,26 @@
+// puppet-train: the workstation tool. `puppet-train --help` lists the subcommands.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "command.h"
+
+int main(int argc, char** argv) {
+  namespace cli = puppet::trainer::cli;
+  CLI::App app{"puppet-train: build puppet models from skeletons, motions and recordings"};
+  app.set_version_flag("--version", std::string("puppet-train ") + PUPPET_VERSION);
+  app.require_subcommand(1);
+
+  int exit_code = 0;
+  // Subcommands are added here, one line each (see command.h).
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "puppet-train: %s\n", e.what());
+    return 1;
+  }
+  return exit_code;
+}

@@ -1,0 +1,1 @@
+target_sources(puppet_trainer PRIVATE src/skeleton/forward_kinematics.cpp)
