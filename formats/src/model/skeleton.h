@@ -15,6 +15,9 @@ struct Joint {
   int parent = -1;     // index into Skeleton::joints, always lower than this joint's index
   Vec3 offset;         // rest translation from the parent, millimetres, in the parent's frame
   Quat rest_rotation;  // rest local rotation (identity for BVH; the node rotation for glTF)
+  // A leaf position with no rotation of its own (a BVH "End Site"): it gives the last bone
+  // its direction and length; motions keep its rest transform.
+  bool is_end_site = false;
 };
 
 // The skeleton's own axes in its root space. Readers fill what the format says
