@@ -307,6 +307,11 @@ Recording read_recording_csv(const std::string& path) {
   return parse_recording_csv(read_file(path), path);
 }
 
+bool looks_like_recording_csv(std::string_view head) {
+  const std::string prefix = "# " + std::string(kFormatName) + " ";
+  return head.substr(0, prefix.size()) == prefix;
+}
+
 std::string format_recording_csv(const Recording& recording) {
   recording_rules::require(recording_rules::recording_problem(recording));
   const JointSet& joints = recording.joints;

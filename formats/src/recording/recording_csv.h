@@ -23,6 +23,9 @@ namespace puppet::formats {
 // Throws FormatError (file, line) on anything malformed.
 Recording parse_recording_csv(std::string_view text, const std::string& file_for_errors);
 Recording read_recording_csv(const std::string& path);
+// True when `head` (the first bytes of a file) starts like this CSV form, so a .csv file is
+// told apart from the datasets' CSV files without parsing it.
+bool looks_like_recording_csv(std::string_view head);
 
 // Throws std::invalid_argument when the recording breaks a rule of the format (as
 // encode_recording). write_recording_csv replaces `path` atomically.
