@@ -17,6 +17,6 @@ target_link_libraries(puppet_formats PRIVATE puppet_desktop_options)
 target_link_libraries(puppet_formats PUBLIC puppet_sanitizers)
 
 # Each format adds its own sources (one file per folder, so parallel work doesn't collide).
-foreach(part bvh gltf recording datasets project)
+foreach(part bvh gltf recording datasets project depth)
   include(src/${part}/sources.cmake OPTIONAL)
 endforeach()

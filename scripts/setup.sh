@@ -12,7 +12,7 @@ packages=(
   catch2
   libusb-1.0-0-dev umockdev libumockdev-dev
   libtinygltf-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
-  libcairo2-dev
+  libcairo2-dev zlib1g-dev
 )
 for arg in "$@"; do
   case "$arg" in

@@ -1,0 +1,1 @@
+# Sources of the depth format: target_sources(puppet_formats PRIVATE ...)
