@@ -1,7 +1,58 @@
 # The deployed edge: Kinect over libusb, recordings, output sinks; builds puppet-run.
 # Depends on the runtime and formats; never on the trainer (nor Eigen, Ceres, libsvm).
+#
+# Layers, each its own library so tests link only what they exercise:
+#   usb/     transport interface + libusb and replay implementations
+#   kinect/  the Kinect v1 protocol on that interface (+ kinect/sim: generated traffic)
+#   io/      frames, sources, sinks (depth recordings, OSC, PNG snapshots)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(Threads REQUIRED)
+
+add_library(puppet_usb STATIC
+  usb/usb_error.cpp
+  usb/transport.cpp
+  usb/replay_bus.cpp
+  usb/libusb_bus.cpp
+  usb/libusb_device.cpp
+  usb/libusb_iso_stream.cpp
+)
+target_include_directories(puppet_usb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(puppet_usb PUBLIC PkgConfig::LIBUSB Threads::Threads puppet_sanitizers
+                                 PRIVATE puppet_desktop_options)
+
+add_library(puppet_kinect STATIC
+  kinect/iso_packet.cpp
+  kinect/frame_assembler.cpp
+  kinect/depth_bits.cpp
+  kinect/depth_to_mm.cpp
+  kinect/command_channel.cpp
+  kinect/discovery.cpp
+  kinect/camera.cpp
+  kinect/motor.cpp
+  kinect/kinect_depth_source.cpp
+  kinect/sim/depth_traffic.cpp
+  kinect/sim/simulated_kinect.cpp
+)
+target_link_libraries(puppet_kinect PUBLIC puppet_usb puppet_formats PRIVATE puppet_desktop_options)
+
+add_library(puppet_driver_io STATIC
+  io/depth_recording_writer.cpp
+  io/depth_recording_reader.cpp
+  io/recording_depth_source.cpp
+  io/frame_pipeline.cpp
+  io/osc.cpp
+  io/osc_sink.cpp
+  io/depth_image.cpp
+)
+target_link_libraries(puppet_driver_io PUBLIC puppet_kinect puppet_formats PkgConfig::CAIRO
+                                       PRIVATE puppet_desktop_options)
+
 add_executable(puppet-run cli/main.cpp)
 include(cli/sources.cmake OPTIONAL)
-target_link_libraries(puppet-run PRIVATE puppet_formats puppet_runtime CLI11::CLI11
-                                         puppet_desktop_options)
+target_link_libraries(puppet-run PRIVATE puppet_driver_io puppet_formats puppet_runtime
+                                         CLI11::CLI11 puppet_desktop_options)
 target_compile_definitions(puppet-run PRIVATE PUPPET_VERSION="${PROJECT_VERSION}")
+
+add_executable(puppet-bench-depth bench/bench_depth_assembly.cpp)
+target_link_libraries(puppet-bench-depth PRIVATE puppet_kinect puppet_desktop_options)

@@ -1,16 +1,21 @@
 // puppet-run: the deployment tool. It builds without the trainer's dependencies.
+// `puppet-run --help` lists the subcommands.
 #include <cstdio>
 #include <exception>
 #include <string>
 
-#include <CLI/CLI.hpp>
-
+#include "command.h"
 #include "puppet/puppet.h"
 
 int main(int argc, char** argv) {
+  namespace cli = puppet::drivers::cli;
   CLI::App app{"puppet-run: drive a puppet model from a Kinect or a recording"};
   app.set_version_flag("--version", std::string("puppet-run ") + PUPPET_VERSION +
                                         " (runtime " + puppet_version_string() + ")");
+  int exit_code = 0;
+  // Subcommands are added here, one line each (see command.h).
+  cli::add_kinect(app, exit_code);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -20,5 +25,5 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (argc == 1) std::fputs(app.help().c_str(), stdout);
-  return 0;
+  return exit_code;
 }

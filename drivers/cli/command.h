@@ -1,0 +1,12 @@
+// Each puppet-run subcommand lives in its own file: add_<name>(app, exit_code) adds it to the
+// CLI and sets exit_code when it runs. Errors are thrown (FormatError, std::exception) and
+// reported by main with the program's name.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace puppet::drivers::cli {
+
+void add_kinect(CLI::App& app, int& exit_code);  // kinect_command.cpp
+
+}  // namespace puppet::drivers::cli

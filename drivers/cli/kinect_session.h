@@ -1,0 +1,66 @@
+// What every `puppet-run kinect` subcommand needs: a bus (libusb, or with --simulate a
+// simulated Kinect on the replay bus), the chosen unit, and messages that tell a person what
+// to do about a missing device, a missing udev rule or a busy device.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "kinect/discovery.h"
+#include "usb/transport.h"
+
+namespace puppet::drivers::cli {
+
+struct KinectOptions {
+  std::string serial;           // --serial: "" = the first Kinect
+  bool simulate = false;        // --simulate: a generated Kinect instead of the USB bus
+  unsigned simulate_unplug = 0; // --simulate-unplug N: pull the simulated cable after N frames,
+                                // plug it back a second later
+};
+
+// Exit codes, documented in docs/drivers/kinect.md.
+enum ExitCode : int { kOk = 0, kError = 1, kNoDevice = 3, kNoPermission = 4, kBusy = 5,
+                      kUnplugged = 6 };
+
+// Thrown with a message for a person and the exit code that goes with it.
+struct KinectCliError : std::runtime_error {
+  KinectCliError(int code_, const std::string& what) : std::runtime_error(what), code(code_) {}
+  int code;
+};
+
+class KinectSession {
+ public:
+  explicit KinectSession(const KinectOptions& options);
+  ~KinectSession();
+
+  usb::Bus& bus() { return *bus_; }
+  // The unit --serial names (or the first); throws KinectCliError(kNoDevice).
+  kinect::KinectUnit unit();
+
+ private:
+  void replug_loop(unsigned frames);
+  KinectOptions options_;
+  std::unique_ptr<usb::Bus> bus_;
+  std::atomic<bool> closing_{false};
+  std::thread replugger_;
+};
+
+// Runs `body` and turns the driver's exceptions into KinectCliError with advice.
+template <typename F>
+void explain_errors(F&& body);
+[[noreturn]] void rethrow_explained(const std::exception_ptr& error);
+
+template <typename F>
+void explain_errors(F&& body) {
+  try {
+    body();
+  } catch (const KinectCliError&) {
+    throw;
+  } catch (...) {
+    rethrow_explained(std::current_exception());
+  }
+}
+
+}  // namespace puppet::drivers::cli

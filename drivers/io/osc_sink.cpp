@@ -1,0 +1,88 @@
+#include "io/osc_sink.h"
+
+#include <netdb.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include "io/osc.h"
+
+namespace puppet::drivers::io {
+
+std::vector<std::uint8_t> encode_character_frame(const CharacterFrame& frame) {
+  osc::Bundle bundle;
+  for (const auto& joint : frame.joints) {
+    bundle.add(osc::Message("/puppet/joint/" + joint.name)
+                   .add(static_cast<float>(joint.rotation.w))
+                   .add(static_cast<float>(joint.rotation.x))
+                   .add(static_cast<float>(joint.rotation.y))
+                   .add(static_cast<float>(joint.rotation.z)));
+  }
+  bundle.add(osc::Message("/puppet/root")
+                 .add(static_cast<float>(frame.root_translation_mm.x))
+                 .add(static_cast<float>(frame.root_translation_mm.y))
+                 .add(static_cast<float>(frame.root_translation_mm.z)));
+  bundle.add(osc::Message("/puppet/class").add(std::string_view(frame.class_name)));
+  bundle.add(osc::Message("/puppet/blend").add(frame.blend_weight));
+  return bundle.encode();
+}
+
+void split_host_port(const std::string& text, std::string& host, std::string& port) {
+  const std::size_t colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) {
+    throw std::invalid_argument("expected HOST:PORT, got '" + text + "'");
+  }
+  host = text.substr(0, colon);
+  port = text.substr(colon + 1);
+  if (host.size() >= 2 && host.front() == '[' && host.back() == ']') {
+    host = host.substr(1, host.size() - 2);
+  }
+  for (char c : port) {
+    if (c < '0' || c > '9') throw std::invalid_argument("port must be a number: '" + port + "'");
+  }
+}
+
+OscSink::OscSink(const std::string& host_port) {
+  std::string host, port;
+  split_host_port(host_port, host, port);
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_DGRAM;
+  addrinfo* found = nullptr;
+  const int rc = getaddrinfo(host.c_str(), port.c_str(), &hints, &found);
+  if (rc != 0) {
+    throw std::runtime_error("cannot resolve OSC target " + host_port + ": " + gai_strerror(rc));
+  }
+  for (addrinfo* a = found; a; a = a->ai_next) {
+    const int s = ::socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC, a->ai_protocol);
+    if (s < 0) continue;
+    // connect() fixes the destination, so send() needs no address and ICMP errors surface.
+    if (::connect(s, a->ai_addr, a->ai_addrlen) == 0) {
+      socket_ = s;
+      break;
+    }
+    ::close(s);
+  }
+  freeaddrinfo(found);
+  if (socket_ < 0) throw std::runtime_error("cannot open a UDP socket to " + host_port);
+}
+
+OscSink::~OscSink() {
+  if (socket_ >= 0) ::close(socket_);
+}
+
+void OscSink::send(const CharacterFrame& frame) {
+  const std::vector<std::uint8_t> bundle = encode_character_frame(frame);
+  if (bundle.size() > 65507) throw std::runtime_error("OSC bundle too large for one UDP datagram");
+  const ssize_t n = ::send(socket_, bundle.data(), bundle.size(), MSG_NOSIGNAL);
+  if (n == static_cast<ssize_t>(bundle.size())) {
+    ++sent_;
+  } else {
+    ++failed_;  // e.g. ECONNREFUSED from an earlier datagram: nobody listens yet
+  }
+}
+
+}  // namespace puppet::drivers::io

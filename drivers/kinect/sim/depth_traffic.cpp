@@ -1,0 +1,75 @@
+#include "kinect/sim/depth_traffic.h"
+
+#include <algorithm>
+
+#include "kinect/depth_bits.h"
+#include "kinect/iso_packet.h"
+#include "kinect/protocol.h"
+
+namespace puppet::drivers::kinect::sim {
+
+std::uint16_t synthetic_depth(std::uint64_t frame, int x, int y) {
+  const int shadow_x = static_cast<int>((frame * 13) % 560);
+  if (x >= shadow_x && x < shadow_x + 80 && y >= 200 && y < 280) return kDepthNoReading;
+  return static_cast<std::uint16_t>((static_cast<std::uint64_t>(x) * 3 + y * 5 + frame * 37) %
+                                    kDepthNoReading);
+}
+
+std::vector<std::uint16_t> synthetic_depth_frame(std::uint64_t frame) {
+  std::vector<std::uint16_t> values(kDepthPixels);
+  for (int y = 0; y < kDepthHeight; ++y) {
+    for (int x = 0; x < kDepthWidth; ++x) {
+      values[static_cast<std::size_t>(y * kDepthWidth + x)] = synthetic_depth(frame, x, y);
+    }
+  }
+  return values;
+}
+
+std::vector<Packet> depth_frame_packets(std::uint64_t frame, std::uint8_t& sequence) {
+  std::vector<std::uint8_t> packed(kDepth11BitFrameBytes);
+  const auto values = synthetic_depth_frame(frame);
+  pack_depth_11bit(values.data(), kDepthPixels, packed.data());
+
+  std::vector<Packet> packets(kDepthPacketsPerFrame);
+  for (std::size_t i = 0; i < kDepthPacketsPerFrame; ++i) {
+    const std::size_t offset = i * kDepthPacketData;
+    const std::size_t bytes = std::min(kDepthPacketData, kDepth11BitFrameBytes - offset);
+    PacketHeader header;
+    header.stream = kStreamDepth;
+    header.position = i == 0 ? kPositionStart
+                             : (i + 1 == kDepthPacketsPerFrame ? kPositionEnd : kPositionMiddle);
+    header.sequence = sequence++;
+    header.timestamp = timestamp_of(frame);
+    Packet& p = packets[i];
+    p.resize(kPacketHeaderBytes + bytes);
+    write_packet_header(header, p.data());
+    std::copy(packed.begin() + static_cast<std::ptrdiff_t>(offset),
+              packed.begin() + static_cast<std::ptrdiff_t>(offset + bytes),
+              p.begin() + kPacketHeaderBytes);
+  }
+  return packets;
+}
+
+DepthTrafficGenerator::DepthTrafficGenerator(std::uint64_t frames, bool filler,
+                                             std::uint8_t first_sequence)
+    : frames_(frames), filler_(filler), sequence_(first_sequence) {}
+
+bool DepthTrafficGenerator::next(Packet& packet) {
+  if (at_ == pending_.size()) {
+    if (frames_ != 0 && frame_ == frames_) return false;
+    pending_ = depth_frame_packets(frame_++, sequence_);
+    // 8000 microframes / 30 frames = 266.7: the rest of a frame's microframes are empty.
+    if (filler_) pending_.resize(267);
+    at_ = 0;
+  }
+  packet = pending_[at_++];
+  return true;
+}
+
+bool PacketList::next(Packet& packet) {
+  if (at_ == packets_.size()) return false;
+  packet = packets_[at_++];
+  return true;
+}
+
+}  // namespace puppet::drivers::kinect::sim
