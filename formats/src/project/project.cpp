@@ -1,0 +1,100 @@
+// The project model's small helpers: lookups, equality, and the check that every file a
+// project names is there.
+#include "project/project.h"
+
+#include <filesystem>
+#include <tuple>
+
+namespace puppet::formats {
+
+const ProjectClass* Project::find_class(std::string_view class_name) const {
+  for (const ProjectClass& c : classes) {
+    if (c.name == class_name) return &c;
+  }
+  return nullptr;
+}
+
+bool operator==(const ProjectPath& a, const ProjectPath& b) {
+  return a.as_written == b.as_written && a.resolved == b.resolved;
+}
+bool operator==(const ProjectClip& a, const ProjectClip& b) {
+  return a.file == b.file && a.clip == b.clip;
+}
+bool operator==(const FrameRange& a, const FrameRange& b) {
+  return a.first == b.first && a.last == b.last;
+}
+bool operator==(const ProjectUser& a, const ProjectUser& b) {
+  return std::tie(a.joint_set, a.skeleton, a.mirror, a.scale_to_mm, a.joint_map) ==
+         std::tie(b.joint_set, b.skeleton, b.mirror, b.scale_to_mm, b.joint_map);
+}
+bool operator==(const ProjectCharacter& a, const ProjectCharacter& b) {
+  return std::tie(a.file, a.scale_to_mm, a.exclude, a.up, a.forward, a.head) ==
+         std::tie(b.file, b.scale_to_mm, b.exclude, b.up, b.forward, b.head);
+}
+bool operator==(const JointPair& a, const JointPair& b) {
+  return a.user == b.user && a.character == b.character;
+}
+bool operator==(const ProjectMatching& a, const ProjectMatching& b) {
+  bool weights = a.auto_weights == b.auto_weights &&
+                 (a.auto_weights ||
+                  std::tie(a.w_ori, a.w_bet, a.w_per) == std::tie(b.w_ori, b.w_bet, b.w_per));
+  return weights && std::tie(a.method, a.min_similarity, a.pins, a.forbid) ==
+                        std::tie(b.method, b.min_similarity, b.pins, b.forbid);
+}
+bool operator==(const ProjectPair& a, const ProjectPair& b) {
+  return std::tie(a.user, a.character, a.align, a.user_frames, a.character_frames) ==
+         std::tie(b.user, b.character, b.align, b.user_frames, b.character_frames);
+}
+bool operator==(const ClassExample& a, const ClassExample& b) {
+  return std::tie(a.file, a.segment, a.frames, a.subject) ==
+         std::tie(b.file, b.segment, b.frames, b.subject);
+}
+bool operator==(const ProjectClass& a, const ProjectClass& b) {
+  return std::tie(a.name, a.clip, a.idle, a.examples) ==
+         std::tie(b.name, b.clip, b.idle, b.examples);
+}
+bool operator==(const ClassifierBudget& a, const ClassifierBudget& b) {
+  return a.kind == b.kind && (a.kind == ClassifierBudget::Kind::None || a.limit == b.limit);
+}
+bool operator==(const ProjectClassifier& a, const ProjectClassifier& b) {
+  return std::tie(a.window, a.budget, a.switch_frames, a.rejection_margin, a.kernel, a.c, a.gamma,
+                  a.cross_validation, a.folds) == std::tie(b.window, b.budget, b.switch_frames,
+                                                           b.rejection_margin, b.kernel, b.c,
+                                                           b.gamma, b.cross_validation, b.folds);
+}
+bool operator==(const ProjectSynthesis& a, const ProjectSynthesis& b) {
+  return a.crossfade_frames == b.crossfade_frames && a.ease_frames == b.ease_frames;
+}
+bool operator==(const Project& a, const Project& b) {
+  return std::tie(a.name, a.user, a.character, a.matching, a.pairs, a.classes, a.classifier,
+                  a.synthesis) == std::tie(b.name, b.user, b.character, b.matching, b.pairs,
+                                           b.classes, b.classifier, b.synthesis);
+}
+
+std::vector<FormatError> check_project_files(const Project& project) {
+  std::vector<FormatError> missing;
+  std::string file = project.file.empty() ? std::string("<project>") : project.file;
+  auto check = [&](const ProjectPath& p) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(p.resolved, ec)) return;
+    std::string looked = p.resolved == p.as_written ? "" : " (looked for '" + p.resolved + "')";
+    std::string what =
+        std::filesystem::exists(p.resolved, ec) ? "is not a regular file" : "does not exist";
+    missing.emplace_back(Location::at_line(file, p.source.line),
+                         p.source.key + ": file '" + p.as_written + "' " + what + looked);
+  };
+  if (project.user.skeleton) check(*project.user.skeleton);
+  if (project.user.joint_map) check(*project.user.joint_map);
+  check(project.character.file);
+  for (const ProjectPair& pair : project.pairs) {
+    check(pair.user.file);
+    check(pair.character.file);
+  }
+  for (const ProjectClass& c : project.classes) {
+    if (c.clip) check(c.clip->file);
+    for (const ClassExample& e : c.examples) check(e.file.file);
+  }
+  return missing;
+}
+
+}  // namespace puppet::formats

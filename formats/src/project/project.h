@@ -1,0 +1,188 @@
+// The project file (TOML, docs/formats/project.md): what puppet-train learns from. Plain
+// structs; project_reader.cpp fills them (checking every key, type and range, refusing
+// unknown keys), project_writer.cpp writes them back.
+//
+// Every path is kept twice: as written in the file (relative to the project file's
+// directory, or absolute) and resolved against that directory. Each path also remembers
+// its key path and line so later steps (check_project_files, `fit`) can point at it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.h"
+
+namespace puppet::formats {
+
+// Where a value came from: its key path ("class[2].clip") and line. Not part of equality.
+struct ProjectSource {
+  std::string key;
+  std::size_t line = 0;
+};
+
+struct ProjectPath {
+  std::string as_written;  // exactly as in the file
+  std::string resolved;    // against the project file's directory (absolute stays absolute)
+  ProjectSource source;
+};
+
+// "file#clip": a path and a clip name in it ("" = the file's only, or whole, motion).
+struct ProjectClip {
+  ProjectPath file;
+  std::string clip;
+  std::string as_written() const {
+    return clip.empty() ? file.as_written : file.as_written + "#" + clip;
+  }
+};
+
+// Inclusive frame range [first, last], 0-based.
+struct FrameRange {
+  std::size_t first = 0;
+  std::size_t last = 0;
+};
+
+struct ProjectUser {
+  // "kinect-v1", "kinect-v2", or a skeleton file (BVH/glTF) for mocap users.
+  std::string joint_set = "kinect-v1";
+  std::optional<ProjectPath> skeleton;   // set when joint_set names a file
+  bool mirror = true;                    // the character is the user's mirror image (kiosk)
+  std::optional<double> scale_to_mm;     // units of user mocap files; default: the format's own
+  std::optional<ProjectPath> joint_map;  // joint map (project/joint_map.h) for BVH examples
+};
+
+struct ProjectCharacter {
+  ProjectPath file;                    // BVH or glTF, required
+  std::optional<double> scale_to_mm;   // default: the format's own (glTF metres, BVH as is)
+  std::vector<std::string> exclude;    // ECMAScript regexes of helper-bone names to drop
+  std::optional<std::string> up;       // "+X" "-X" "+Y" "-Y" "+Z" "-Z" in the root space
+  std::optional<std::string> forward;  // same; must be perpendicular to `up` when both given
+  std::optional<std::string> head;     // joint name at the head end of the trunk
+};
+
+enum class MatchingMethod { Default, Paper };
+
+struct JointPair {
+  std::string user;
+  std::string character;
+  ProjectSource source;
+};
+
+struct ProjectMatching {
+  MatchingMethod method = MatchingMethod::Default;
+  bool auto_weights = false;  // weights = "auto"; the w_* below are then unused
+  double w_ori = 1, w_bet = 1, w_per = 1;
+  double min_similarity = 0;  // 0: no minimum
+  std::vector<JointPair> pins;
+  std::vector<JointPair> forbid;
+};
+
+enum class PairAlign { Resample, Dtw };
+
+struct ProjectPair {
+  ProjectClip user;       // recording, dataset file, or BVH (#clip optional)
+  ProjectClip character;  // file#clip
+  PairAlign align = PairAlign::Resample;
+  std::optional<FrameRange> user_frames;
+  std::optional<FrameRange> character_frames;
+  ProjectSource source;
+};
+
+struct ClassExample {
+  ProjectClip file;     // recording, dataset file or BVH(#clip)
+  std::string segment;  // only the segments with this label ("" = the whole file)
+  std::optional<FrameRange> frames;
+  std::string subject;  // for by-subject cross-validation ("" = from the file's metadata)
+};
+
+struct ProjectClass {
+  std::string name;
+  std::optional<ProjectClip> clip;  // none: regression only
+  bool idle = false;
+  std::vector<ClassExample> examples;  // at least one
+  ProjectSource source;
+};
+
+// The classifier's cost limit.
+struct ClassifierBudget {
+  enum class Kind { None, VectorDims, Bytes };
+  Kind kind = Kind::None;
+  std::uint64_t limit = 0;  // support vectors x dimensions, or bytes of the model section
+};
+
+enum class CrossValidation { BySubject, KFold };
+enum class SvmKernel { Rbf, Linear };
+
+struct ProjectClassifier {
+  std::size_t window = 10;  // frames of recent motion in the features
+  ClassifierBudget budget;
+  std::size_t switch_frames = 3;  // frames a new class must win in a row
+  double rejection_margin = 0.1;  // keep the current class when the winner leads by less
+  SvmKernel kernel = SvmKernel::Rbf;
+  std::optional<double> c;      // fixed C; default: cross-validated
+  std::optional<double> gamma;  // fixed gamma; default: cross-validated
+  CrossValidation cross_validation = CrossValidation::BySubject;
+  std::size_t folds = 5;
+};
+
+struct ProjectSynthesis {
+  std::size_t crossfade_frames = 10;  // frames to cross-fade clips when the class changes
+  std::size_t ease_frames = 15;       // frames to ease to the base pose when the user is lost
+};
+
+struct Project {
+  static constexpr std::int64_t kVersion = 1;
+
+  std::string file;      // the project file as given ("" when parsed from text)
+  std::string base_dir;  // the directory paths resolve against
+  std::string name;      // optional display name
+
+  ProjectUser user;
+  ProjectCharacter character;
+  ProjectMatching matching;
+  std::vector<ProjectPair> pairs;
+  std::vector<ProjectClass> classes;
+  ProjectClassifier classifier;
+  ProjectSynthesis synthesis;
+
+  const ProjectClass* find_class(std::string_view class_name) const;
+};
+
+// Reads and checks a project file; paths resolve against the file's directory.
+// Throws FormatError(file, line, "key.path: reason").
+Project read_project(const std::string& path);
+Project parse_project(std::string_view text, const std::string& file_for_errors,
+                      const std::string& base_dir);
+
+// The project as TOML text that parse_project reads back to an equal Project (paths are
+// written as written).
+std::string format_project(const Project& project);
+void write_project(const std::string& path, const Project& project);
+
+// One error per referenced file that does not exist (or is not a regular file), naming the
+// project file, the line, the key and the path. Empty when all are there.
+std::vector<FormatError> check_project_files(const Project& project);
+
+// Equality of content; source positions (ProjectSource) are ignored.
+bool operator==(const ProjectPath& a, const ProjectPath& b);
+bool operator==(const ProjectClip& a, const ProjectClip& b);
+bool operator==(const FrameRange& a, const FrameRange& b);
+bool operator==(const ProjectUser& a, const ProjectUser& b);
+bool operator==(const ProjectCharacter& a, const ProjectCharacter& b);
+bool operator==(const JointPair& a, const JointPair& b);
+bool operator==(const ProjectMatching& a, const ProjectMatching& b);
+bool operator==(const ProjectPair& a, const ProjectPair& b);
+bool operator==(const ClassExample& a, const ClassExample& b);
+bool operator==(const ProjectClass& a, const ProjectClass& b);
+bool operator==(const ClassifierBudget& a, const ClassifierBudget& b);
+bool operator==(const ProjectClassifier& a, const ProjectClassifier& b);
+bool operator==(const ProjectSynthesis& a, const ProjectSynthesis& b);
+bool operator==(const Project& a, const Project& b);  // file and base_dir ignored too
+inline bool operator!=(const Project& a, const Project& b) {
+  return !(a == b);
+}
+
+}  // namespace puppet::formats

@@ -1,0 +1,3 @@
+puppet_add_test(test_project SOURCES test_project.cpp LIBS puppet_formats)
+puppet_add_test(test_project_mutations SOURCES test_project_mutations.cpp LIBS puppet_formats)
+puppet_add_test(test_joint_map SOURCES test_joint_map.cpp LIBS puppet_formats)
