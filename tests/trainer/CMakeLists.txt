@@ -1,1 +1,2 @@
 puppet_add_test(test_skeleton SOURCES test_forward_kinematics.cpp LIBS puppet_trainer)
+puppet_add_test(test_user_frames SOURCES test_user_frames.cpp LIBS puppet_trainer)
