@@ -34,7 +34,8 @@ add_library(puppet_kinect STATIC
   kinect/sim/depth_traffic.cpp
   kinect/sim/simulated_kinect.cpp
 )
-target_link_libraries(puppet_kinect PUBLIC puppet_usb puppet_formats PRIVATE puppet_desktop_options)
+# The protocol layer needs no data model: the benchmark and boards link it without formats.
+target_link_libraries(puppet_kinect PUBLIC puppet_usb PRIVATE puppet_desktop_options)
 
 add_library(puppet_driver_io STATIC
   io/depth_recording_writer.cpp

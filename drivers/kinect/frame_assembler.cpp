@@ -28,6 +28,15 @@ void FrameAssembler::feed(const std::uint8_t* data, std::size_t length) {
   }
   if (!accept_sequence(header.sequence)) return;
 
+  if (state_ == State::InFrame && header.position != kPositionStart) {
+    // Wrap-safe comparison of the 32-bit counter.
+    if (static_cast<std::int32_t>(header.timestamp - last_timestamp_) < 0) {
+      ++stats_.time_backwards;
+      damaged_ = true;
+    }
+  }
+  last_timestamp_ = header.timestamp;
+
   const std::uint8_t* payload = data + kPacketHeaderBytes;
   const std::size_t payload_length = length - kPacketHeaderBytes;
   switch (header.position) {

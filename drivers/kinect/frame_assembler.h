@@ -8,6 +8,9 @@
 // Sequence numbers (8 bits) classify every packet against the last one accepted:
 // +1 in order, +2..+128 a gap (the missing ones are counted lost), 0 a repeat (ignored),
 // beyond +128 a late, reordered packet (ignored: it was already counted lost at the gap).
+// Sequence numbers repeat every 256 packets, about one frame, so a packet from the next
+// frame can carry the very number expected here; the timestamp (§3: a monotonic counter)
+// catches it: a frame whose packets' timestamps go backwards is dropped.
 #pragma once
 
 #include <cstddef>
@@ -34,6 +37,7 @@ struct AssemblerStats {
   std::uint64_t bad_header = 0;      // too short or wrong magic
   std::uint64_t other_stream = 0;    // right magic, another stream's flag nibble
   std::uint64_t bad_position = 0;    // flag low nibble not 1, 2 or 5
+  std::uint64_t time_backwards = 0;  // a packet older than the one before it in a frame
   std::uint64_t repeated = 0;
   std::uint64_t late = 0;            // arrived after a later packet
   std::uint64_t lost = 0;            // sequence numbers never seen
@@ -77,6 +81,7 @@ class FrameAssembler {
   std::uint8_t last_sequence_ = 0;
   std::size_t next_index_ = 0;  // packet index the next in-order packet will have
   bool damaged_ = false;        // the frame in progress lost a packet or had a bad size
+  std::uint32_t last_timestamp_ = 0;  // of the frame's previous packet
   std::uint64_t dropped_since_ = 0;
   std::uint64_t lost_since_ = 0;
 };

@@ -33,7 +33,16 @@ LibusbDevice::~LibusbDevice() {
 }
 
 void LibusbDevice::claim_interface(int interface_number, int alt_setting) {
-  libusb_set_auto_detach_kernel_driver(handle_, 1);  // not supported everywhere; harmless then
+  // A kernel driver bound to the camera (gspca_kinect) must let go first. Asked explicitly,
+  // not with libusb's auto-detach, so a platform that can't tell (an error here) still
+  // gets to try the claim.
+  if (libusb_kernel_driver_active(handle_, interface_number) == 1) {
+    const int detach = libusb_detach_kernel_driver(handle_, interface_number);
+    if (detach != 0 && detach != LIBUSB_ERROR_NOT_FOUND) {
+      throw UsbError(UsbErrorKind::Busy, info_.describe() + ": a kernel driver holds it: " +
+                                             libusb_strerror(detach));
+    }
+  }
   int rc = libusb_claim_interface(handle_, interface_number);
   if (rc != 0) throw error_from(rc, "cannot claim interface of " + info_.describe());
   claimed_ = interface_number;

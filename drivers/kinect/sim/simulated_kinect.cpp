@@ -65,7 +65,7 @@ std::size_t SimulatedCamera::control(const usb::ControlSetup& setup, std::uint8_
     }
     std::vector<std::uint8_t>& source = stale_.empty() ? reply_ : stale_;
     const std::size_t n = std::min(length, source.size());
-    std::memcpy(data, source.data(), n);
+    if (n > 0) std::memcpy(data, source.data(), n);
     source.clear();
     return n;
   }

@@ -1,0 +1,67 @@
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "kinect/depth_bits.h"
+#include "kinect/depth_to_mm.h"
+#include "kinect/iso_packet.h"
+#include "kinect/protocol.h"
+
+using namespace puppet::drivers::kinect;
+
+TEST_CASE("11-bit unpacking follows the MSB-first rule of the protocol doc") {
+  // Pixel 0 = byte0 << 3 | byte1 >> 5; pixel 1 = (byte1 & 0x1F) << 6 | byte2 >> 2 (§3).
+  std::uint8_t packed[11] = {0xAB, 0xCD, 0xEF, 0x12, 0x34, 0x56, 0x78, 0x9A, 0xBC, 0xDE, 0xF0};
+  std::uint16_t v[8];
+  unpack_depth_11bit(packed, 8, v);
+  CHECK(v[0] == ((0xAB << 3) | (0xCD >> 5)));
+  CHECK(v[1] == (((0xCD & 0x1F) << 6) | (0xEF >> 2)));
+  CHECK(v[2] == (((0xEF & 0x03) << 9) | (0x12 << 1) | (0x34 >> 7)));
+  CHECK(v[7] == (((0xDE & 0x07) << 8) | 0xF0));
+}
+
+TEST_CASE("pack and unpack are inverse on random values") {
+  std::mt19937 rng(7);
+  std::vector<std::uint16_t> values(kDepthPixels), back(kDepthPixels);
+  for (auto& x : values) x = static_cast<std::uint16_t>(rng() & 0x7FF);
+  std::vector<std::uint8_t> packed(kDepth11BitFrameBytes);
+  pack_depth_11bit(values.data(), values.size(), packed.data());
+  unpack_depth_11bit(packed.data(), values.size(), back.data());
+  CHECK(back == values);
+}
+
+TEST_CASE("packet headers: magic, flag nibbles, sequence, little-endian timestamp") {
+  PacketHeader h;
+  std::uint8_t p[12] = {'R', 'B', 0, 0x75, 0, 0x42, 0, 0, 0x78, 0x56, 0x34, 0x12};
+  REQUIRE(parse_packet_header(p, 12, h) == PacketCheck::Ok);
+  CHECK(h.stream == 0x70);
+  CHECK(h.position == 5);
+  CHECK(h.sequence == 0x42);
+  CHECK(h.timestamp == 0x12345678u);
+  CHECK(parse_packet_header(p, 0, h) == PacketCheck::Empty);
+  CHECK(parse_packet_header(p, 11, h) == PacketCheck::TooShort);
+  p[1] = 'C';
+  CHECK(parse_packet_header(p, 12, h) == PacketCheck::BadMagic);
+}
+
+TEST_CASE("raw to millimetres: device calibration and the fallback") {
+  DeviceCalibration c{200, 7.5f, 2.4f, 120.0f, 0.1042f};
+  const DepthToMm device = depth_table_from_device(c);
+  const DepthToMm fallback = depth_table_fallback();
+  CHECK(device.mm[2047] == 0);
+  CHECK(fallback.mm[2047] == 0);
+  // Larger raw = farther, over the working range.
+  for (int r = 500; r < 1000; ++r) CHECK(device.mm[r] < device.mm[r + 1]);
+  // The two agree to within 10 % where both are meant to hold (about 0.6 .. 3 m).
+  for (int r : {500, 700, 800, 900, 950}) {
+    const double d = device.mm[r], f = fallback.mm[r];
+    INFO("raw " << r << ": device " << d << " mm, fallback " << f << " mm");
+    CHECK(std::abs(d - f) < 0.1 * f);
+  }
+  CHECK(fallback.mm[1100] == 0);  // past the tangent's pole: no reading
+  CHECK(device.mm[2046] == kMaxDepthMm);
+
+  std::vector<std::uint8_t> fixed(322, 0), shift = {0, 0, 200, 0};
+  CHECK_FALSE(parse_device_calibration(fixed, shift));  // zeros: implausible
+  CHECK_FALSE(parse_device_calibration(std::vector<std::uint8_t>(50), shift));
+}

@@ -1,0 +1,103 @@
+// OSC encoding byte for byte, and the sink's bundles round-tripped over UDP on 127.0.0.1.
+#include <catch2/catch.hpp>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include "io/osc.h"
+#include "io/osc_sink.h"
+#include "osc_decode.h"
+
+using namespace puppet::drivers;
+
+TEST_CASE("an OSC message: padded address, type tags, big-endian arguments") {
+  // The example of the OSC 1.0 spec: "/oscillator/4/frequency" ,f 440.0
+  const auto bytes = io::osc::Message("/oscillator/4/frequency").add(440.0f).encode();
+  const std::vector<std::uint8_t> expected = {
+      '/', 'o', 's', 'c', 'i', 'l', 'l', 'a', 't', 'o', 'r', '/', '4', '/', 'f', 'r',
+      'e', 'q', 'u', 'e', 'n', 'c', 'y', 0,   ',', 'f', 0,   0,   0x43, 0xdc, 0, 0};
+  CHECK(bytes == expected);
+  // "/foo" ,iisff 1000 -1 "hello" 1.234 5.678, also from the spec.
+  const auto foo = io::osc::Message("/foo")
+                       .add(std::int32_t{1000}).add(std::int32_t{-1})
+                       .add(std::string_view("hello")).add(1.234f).add(5.678f)
+                       .encode();
+  const std::vector<std::uint8_t> foo_expected = {
+      0x2f, 0x66, 0x6f, 0x6f, 0, 0, 0, 0, 0x2c, 0x69, 0x69, 0x73, 0x66, 0x66, 0, 0,
+      0, 0, 0x03, 0xe8, 0xff, 0xff, 0xff, 0xff, 0x68, 0x65, 0x6c, 0x6c, 0x6f, 0, 0, 0,
+      0x3f, 0x9d, 0xf3, 0xb6, 0x40, 0xb5, 0xb2, 0x2d};
+  CHECK(foo == foo_expected);
+  CHECK_THROWS(io::osc::Message("no-slash"));
+}
+
+TEST_CASE("a bundle: #bundle, time tag, size-prefixed elements") {
+  io::osc::Bundle b(0x0102030405060708ull);
+  b.add(io::osc::Message("/a").add(std::int32_t{7}));
+  const auto bytes = b.encode();
+  const std::vector<std::uint8_t> expected = {'#', 'b', 'u', 'n', 'd', 'l', 'e', 0, 1, 2, 3, 4, 5,
+                                              6, 7, 8, 0, 0, 0, 12, '/', 'a', 0, 0, ',', 'i', 0,
+                                              0, 0, 0, 0, 7};
+  CHECK(bytes == expected);
+}
+
+TEST_CASE("character frames stream over UDP on loopback and decode") {
+  const int receiver = ::socket(AF_INET, SOCK_DGRAM, 0);
+  REQUIRE(receiver >= 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // 127.0.0.1 only
+  addr.sin_port = 0;
+  REQUIRE(::bind(receiver, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
+  socklen_t len = sizeof addr;
+  REQUIRE(::getsockname(receiver, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
+  const int port = ntohs(addr.sin_port);
+
+  io::CharacterFrame frame;
+  frame.joints = {{"hip", {1, 0, 0, 0}}, {"tail_1", {0.5, 0.5, -0.5, 0.5}}};
+  frame.root_translation_mm = {10.5, -20, 3000};
+  frame.class_name = "wave";
+  frame.blend_weight = 0.25f;
+  io::OscSink sink("127.0.0.1:" + std::to_string(port));
+  for (int i = 0; i < 3; ++i) sink.send(frame);
+  CHECK(sink.sent() == 3);
+
+  for (int i = 0; i < 3; ++i) {
+    pollfd p{receiver, POLLIN, 0};
+    REQUIRE(::poll(&p, 1, 2000) == 1);
+    std::vector<std::uint8_t> buffer(65536);
+    const ssize_t n = ::recv(receiver, buffer.data(), buffer.size(), 0);
+    REQUIRE(n > 0);
+    buffer.resize(static_cast<std::size_t>(n));
+    CHECK(buffer == io::encode_character_frame(frame));
+    const auto bundle = test::decode_osc_bundle(buffer);
+    CHECK(bundle.time_tag == io::osc::kImmediately);
+    REQUIRE(bundle.messages.size() == 5);
+    CHECK(bundle.messages[0].address == "/puppet/joint/hip");
+    CHECK(bundle.messages[1].address == "/puppet/joint/tail_1");
+    REQUIRE(bundle.messages[1].args.size() == 4);
+    CHECK(std::get<float>(bundle.messages[1].args[0]) == 0.5f);
+    CHECK(std::get<float>(bundle.messages[1].args[2]) == -0.5f);
+    CHECK(bundle.messages[2].address == "/puppet/root");
+    CHECK(std::get<float>(bundle.messages[2].args[0]) == 10.5f);
+    CHECK(std::get<float>(bundle.messages[2].args[2]) == 3000.0f);
+    CHECK(bundle.messages[3].address == "/puppet/class");
+    CHECK(std::get<std::string>(bundle.messages[3].args[0]) == "wave");
+    CHECK(bundle.messages[4].address == "/puppet/blend");
+    CHECK(std::get<float>(bundle.messages[4].args[0]) == 0.25f);
+  }
+  ::close(receiver);
+}
+
+TEST_CASE("HOST:PORT parsing") {
+  std::string host, port;
+  io::split_host_port("127.0.0.1:9000", host, port);
+  CHECK(host == "127.0.0.1");
+  CHECK(port == "9000");
+  io::split_host_port("[::1]:7000", host, port);
+  CHECK(host == "::1");
+  CHECK_THROWS(io::split_host_port("localhost", host, port));
+  CHECK_THROWS(io::split_host_port("h:12x", host, port));
+}
