@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   int exit_code = 0;
-  // Subcommands are added here, one line each (see command.h).
+  cli::add_inspect(app, exit_code);
+  cli::add_convert(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -1,1 +1,5 @@
-# target_sources(puppet-train PRIVATE ...)
+# One file per subcommand, plus the summaries inspect and the report share.
+target_sources(puppet-train PRIVATE
+  cli/inspect_command.cpp
+  cli/convert_command.cpp
+  cli/summaries.cpp)

@@ -1,0 +1,85 @@
+// puppet-make-sample OUTDIR: writes the project's own sample — the creature Lop with its
+// clips, four synthetic performers, and the paired examples the regression learns from.
+// Deterministic: the same build writes the same files.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "core/error.h"
+#include "inputs/inputs.h"
+#include "creature.h"
+#include "performer.h"
+
+namespace fs = std::filesystem;
+using namespace puppet;
+
+namespace {
+
+constexpr double kFps = 30;
+
+// The performers: different bodies, tempos and habits. p4 is held out: the sample trains on
+// p1-p3 and runs on p4.
+std::vector<sample::Performer> performers() {
+  std::vector<sample::Performer> all(4);
+  all[0] = {"p1", 1580, 0.80, 155, 14, 2300, -150, 11, 3.0, 0.30};
+  all[1] = {"p2", 1720, 0.95, 145, 17, 2600, 200, 22, 3.5, 0.35};
+  all[2] = {"p3", 1850, 0.85, 165, 12, 2900, 50, 33, 4.0, 0.25};
+  all[3] = {"p4", 1660, 0.90, 150, 15, 2450, -80, 44, 3.5, 0.40};
+  return all;
+}
+
+void write(const std::string& path, const formats::Recording& r) {
+  formats::save_user_frames(path, r);
+  std::printf("  %s  (%zu frames)\n", path.c_str(), r.frames.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2 || std::string(argv[1]) == "--help") {
+    std::fprintf(stderr, "usage: puppet-make-sample OUTDIR\n");
+    return argc == 2 ? 0 : 2;
+  }
+  const std::string out = argv[1];
+  try {
+    fs::create_directories(out + "/performers");
+    fs::create_directories(out + "/pairs");
+    std::printf("puppet-make-sample: writing %s\n", out.c_str());
+
+    // Paired examples: a performer raising and lowering both hands three times, and leaning
+    // left and right twice; the creature's keyframes follow what the performer did.
+    sample::Performer pair_actor = performers()[0];
+    pair_actor.id = "pair";
+    pair_actor.dropouts_per_s = 0;
+    sample::PerformanceTruth raise_truth, lean_truth;
+    const auto raise = sample::perform(
+        pair_actor,
+        {{sample::Act::Idle, 1}, {sample::Act::RaiseBoth, 3}, {sample::Act::RaiseBoth, 2.5},
+         {sample::Act::RaiseBoth, 3.5}, {sample::Act::Idle, 1}},
+        kFps, &raise_truth);
+    const auto lean = sample::perform(
+        pair_actor,
+        {{sample::Act::Idle, 1}, {sample::Act::LeanLeft, 3}, {sample::Act::LeanRight, 3},
+         {sample::Act::LeanLeft, 2.5}, {sample::Act::LeanRight, 2.5}, {sample::Act::Idle, 1}},
+        kFps, &lean_truth);
+
+    const formats::Skeleton lop = sample::lop_skeleton();
+    const std::vector<formats::Motion> clips = {
+        sample::lop_idle(lop, kFps), sample::lop_walk(lop, kFps),
+        sample::lop_ears_raise(lop, raise_truth.arms_up, kFps),
+        sample::lop_head_tilt(lop, lean_truth.lean, kFps)};
+    formats::save_character(out + "/lop.glb", lop, clips);
+    std::printf("  %s  (%zu joints, %zu clips)\n", (out + "/lop.glb").c_str(), lop.size(),
+                clips.size());
+    write(out + "/pairs/raise.rec", raise);
+    write(out + "/pairs/lean.rec", lean);
+
+    for (const sample::Performer& p : performers()) {
+      write(out + "/performers/" + p.id + ".rec", sample::perform(p, sample::standard_script(), kFps));
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "puppet-make-sample: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
