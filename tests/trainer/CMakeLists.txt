@@ -1,2 +1,3 @@
 puppet_add_test(test_skeleton SOURCES test_forward_kinematics.cpp LIBS puppet_trainer)
 puppet_add_test(test_user_frames SOURCES test_user_frames.cpp LIBS puppet_trainer)
+puppet_add_test(test_user_frames_realdata SOURCES test_user_frames_realdata.cpp LIBS puppet_trainer REALDATA)
