@@ -4,7 +4,7 @@ add_library(puppet_trainer STATIC)
 target_include_directories(puppet_trainer PUBLIC src)
 target_link_libraries(puppet_trainer PUBLIC puppet_formats puppet_runtime Eigen3::Eigen
                                       PRIVATE puppet_desktop_options)
-foreach(part skeleton)
+foreach(part skeleton matching)
   include(src/${part}/sources.cmake OPTIONAL)
 endforeach()
 

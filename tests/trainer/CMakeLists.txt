@@ -1,3 +1,8 @@
 puppet_add_test(test_skeleton SOURCES test_forward_kinematics.cpp LIBS puppet_trainer)
 puppet_add_test(test_user_frames SOURCES test_user_frames.cpp LIBS puppet_trainer)
 puppet_add_test(test_user_frames_realdata SOURCES test_user_frames_realdata.cpp LIBS puppet_trainer REALDATA)
+puppet_add_test(test_match_algorithms SOURCES test_match_algorithms.cpp LIBS puppet_trainer)
+puppet_add_test(test_match_synthetic SOURCES test_match_synthetic.cpp match_fixtures.cpp match_checks.cpp synthetic_rigs.cpp LIBS puppet_trainer)
+puppet_add_test(test_match_realdata SOURCES test_match_realdata.cpp match_fixtures.cpp match_checks.cpp LIBS puppet_trainer REALDATA)
+add_executable(bench_matching bench_matching.cpp)
+target_link_libraries(bench_matching PRIVATE puppet_trainer puppet_desktop_options)

@@ -1,2 +1,5 @@
 target_sources(puppet_trainer PRIVATE src/skeleton/forward_kinematics.cpp)
 target_sources(puppet_trainer PRIVATE src/skeleton/user_frames_from_motion.cpp)
+target_sources(puppet_trainer PRIVATE src/skeleton/rig_graph.cpp src/skeleton/helper_bones.cpp)
+target_sources(puppet_trainer PRIVATE src/skeleton/body_frame.cpp src/skeleton/body_plan.cpp)
+target_sources(puppet_trainer PRIVATE src/skeleton/canonical_user.cpp src/skeleton/matching_pose.cpp)
