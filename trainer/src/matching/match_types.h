@@ -32,7 +32,7 @@ struct MatchOptions {
   double min_similarity = 0;     // a user joint stays unmatched rather than go below this
   // Default method: a pair along a chain is made only where its cost w.K is below this, so
   // a Kinect wrist and hand facing one character hand joint leave one of them unmatched.
-  double skip_cost = 0.5;
+  double skip_cost = 0.7;
 };
 
 // One side of a match, prepared: the graph without helpers, and its body plan.

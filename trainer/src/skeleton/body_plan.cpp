@@ -416,9 +416,8 @@ BodyPlan analyse_body(const RigGraph& g, const BodyPlanOptions& options) {
   for (std::size_t i = 0; i < plan.limbs.size(); i += 2) {
     Limb& a = plan.limbs[i];
     Limb& b = plan.limbs[i + 1];
-    const Eigen::Vector3d ga = g.position[static_cast<std::size_t>(a.chain.back())] + g.position[static_cast<std::size_t>(a.root)];
-    const Eigen::Vector3d gb = g.position[static_cast<std::size_t>(b.chain.back())] + g.position[static_cast<std::size_t>(b.root)];
-    const bool a_left = (ga - gb).dot(plan.left) >= 0;
+    // By the limbs' bases, as for the lateral axis: running feet cross the midline.
+    const bool a_left = clues.pairs[i / 2].between.dot(plan.left) >= 0;
     a.side = a_left ? BodySide::Left : BodySide::Right;
     b.side = a_left ? BodySide::Right : BodySide::Left;
   }
