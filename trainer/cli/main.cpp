@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   cli::add_inspect(app, exit_code);
   cli::add_convert(app, exit_code);
+  cli::add_match(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -2,4 +2,5 @@
 target_sources(puppet-train PRIVATE
   cli/inspect_command.cpp
   cli/convert_command.cpp
+  cli/match_command.cpp
   cli/summaries.cpp)
