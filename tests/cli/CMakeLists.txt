@@ -1,0 +1,9 @@
+# The executables run as a user runs them: every real data file through `inspect`, the
+# conversions end to end, and bad input refused with a message and no output file.
+puppet_add_test(test_cli_convert SOURCES test_cli_convert.cpp cli_runner.cpp LIBS puppet_formats)
+puppet_add_test(test_cli_realdata SOURCES test_cli_realdata.cpp cli_runner.cpp LIBS puppet_formats
+                REALDATA)
+add_dependencies(test_cli_convert puppet-train puppet-run puppet-make-sample)
+add_dependencies(test_cli_realdata puppet-train)
+target_link_libraries(test_cli_convert PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(test_cli_realdata PRIVATE nlohmann_json::nlohmann_json)
