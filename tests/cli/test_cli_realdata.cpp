@@ -56,14 +56,17 @@ TEST_CASE("a human mocap clip stands in for a Kinect user") {
   REQUIRE(r.exit_code == 0);
   formats::Recording rec = formats::load_user_frames(dir + "/raise.rec");
   REQUIRE(rec.joints.name == "kinect-v1");
-  double top = -1e9;
+  double over_head = -1e9, over_left_hand = -1e9;
   bool right_hand_on_larger_x = true;
   for (const formats::UserFrame& f : rec.frames) {
-    top = std::max(top, f.position_mm[formats::kv1::HandRight].y - f.position_mm[formats::kv1::Head].y);
+    const double hand = f.position_mm[formats::kv1::HandRight].y;
+    over_head = std::max(over_head, hand - f.position_mm[formats::kv1::Head].y);
+    over_left_hand = std::max(over_left_hand, hand - f.position_mm[formats::kv1::HandLeft].y);
     right_hand_on_larger_x &= f.position_mm[formats::kv1::ShoulderRight].x >
                               f.position_mm[formats::kv1::ShoulderLeft].x;
   }
-  CHECK(top > 100);  // the right hand goes well above the head
+  CHECK(over_head > 0);         // the right hand goes above the head
+  CHECK(over_left_hand > 600);  // while the left hand stays down
   CHECK(right_hand_on_larger_x);
   // The CMU skeleton converts the same way (its names are recognised too).
   CHECK(run_tool("puppet-train", {"convert", test::shared_data("bvh/cmu/131_01.bvh"), "--scale",

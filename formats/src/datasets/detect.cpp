@@ -1,4 +1,6 @@
 // Which dataset a file belongs to, and the one entry point that imports any of them.
+#include <charconv>
+
 #include "core/files.h"
 #include "core/text.h"
 #include "datasets/datasets.h"
@@ -35,6 +37,18 @@ struct Shape {
   bool strong;
 };
 
+// A weak shape (one or four values) counts only when the values are numbers, so a list of
+// names (a dataset's label file) is not taken for frames.
+bool all_numbers(const std::vector<std::string_view>& tokens) {
+  for (std::string_view t : tokens) {
+    double v = 0;
+    if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+    auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size()) return false;
+  }
+  return true;
+}
+
 std::optional<Shape> by_shape(std::string_view content) {
   constexpr std::size_t kHead = 4096;
   for (const TextLine& line : split_lines(content.substr(0, kHead))) {
@@ -44,10 +58,13 @@ std::optional<Shape> by_shape(std::string_view content) {
       if (n == 101 || n == 102) return Shape{Dataset::KinectV2Labanotation, true};
       return std::nullopt;
     }
-    switch (split_whitespace(line.text).size()) {
+    const std::vector<std::string_view> tokens = split_whitespace(line.text);
+    switch (tokens.size()) {
       case 1:
+        if (!all_numbers(tokens)) return std::nullopt;
         return Shape{Dataset::NtuRgbd, false};
       case 4:
+        if (!all_numbers(tokens)) return std::nullopt;
         return Shape{Dataset::MsrAction3D, false};
       case 61:
         return Shape{Dataset::UTKinect, true};
