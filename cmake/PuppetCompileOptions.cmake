@@ -13,7 +13,9 @@ if(PUPPET_SANITIZE)
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function)
   # once ASan instruments it; the plain build keeps the warning.
-  target_compile_options(puppet_warnings INTERFACE -Wno-maybe-uninitialized)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(puppet_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
   target_link_options(puppet_sanitizers INTERFACE -fsanitize=address,undefined)
 endif()
 
