@@ -90,6 +90,15 @@ Recording start_recording(const JointSet& joints, Dataset dataset, const std::st
                           int fps_nominal);
 
 // A class name from a dataset's table of ids 1..N; `fallback` for an id outside it.
+// MSR Action3D's 20 actions, ids 1..20 (the dataset paper's list); both the skeleton and
+// the depth-map importers label clips with it.
+inline constexpr std::array<const char*, 20> kMsrAction3DActions = {
+    "high arm wave", "horizontal arm wave", "hammer",        "hand catch",
+    "forward punch", "high throw",          "draw x",        "draw tick",
+    "draw circle",   "hand clap",           "two hand wave", "side-boxing",
+    "bend",          "forward kick",        "side kick",     "jogging",
+    "tennis swing",  "tennis serve",        "golf swing",    "pick up & throw"};
+
 template <std::size_t N>
 std::string class_name(const std::array<const char*, N>& names, long long id,
                        const std::string& fallback) {

@@ -22,13 +22,6 @@ constexpr std::array<int, kJoints> kFromMsr = {
     kv1::WristRight,   kv1::HandLeft,      kv1::HandRight,      kv1::KneeLeft,   kv1::KneeRight,
     kv1::AnkleLeft,    kv1::AnkleRight,    kv1::FootLeft,       kv1::FootRight,  kv1::Head};
 
-constexpr std::array<const char*, 20> kClasses = {
-    "high arm wave", "horizontal arm wave", "hammer",        "hand catch",
-    "forward punch", "high throw",          "draw x",        "draw tick",
-    "draw circle",   "hand clap",           "two hand wave", "side-boxing",
-    "bend",          "forward kick",        "side kick",     "jogging",
-    "tennis swing",  "tennis serve",        "golf swing",    "pick up & throw"};
-
 // A confidence of 0 still comes with a plausible position (the tracker derives HipCenter,
 // Spine and ShoulderCenter from their neighbours), which is what Inferred means; only a
 // joint at the exact origin carries no position at all.
@@ -41,8 +34,9 @@ void label_from_name(Recording& r, const std::string& path) {
   auto n = name_labels(r, path, {"a#_s#_e#_skeleton3D.txt"}, "aAA_sSS_eEE_skeleton3D.txt");
   if (!n) return;
   const long long action = (*n)[0];
-  label_clip(r, class_name(kClasses, action, "action " + std::to_string(action)), action, (*n)[1],
-             (*n)[2]);
+  label_clip(r,
+             class_name(datasets::kMsrAction3DActions, action, "action " + std::to_string(action)),
+             action, (*n)[1], (*n)[2]);
 }
 
 }  // namespace

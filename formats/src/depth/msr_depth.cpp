@@ -15,14 +15,6 @@ namespace {
 
 constexpr double kFps = 15;  // the dataset paper's capture rate
 
-// The dataset's 20 actions, ids 1..20 (the skeleton importer's table, in the same order).
-constexpr std::array<const char*, 20> kActions = {
-    "high arm wave", "horizontal arm wave", "hammer",        "hand catch",
-    "forward punch", "high throw",          "draw x",        "draw tick",
-    "draw circle",   "hand clap",           "two hand wave", "side-boxing",
-    "bend",          "forward kick",        "side kick",     "jogging",
-    "tennis swing",  "tennis serve",        "golf swing",    "pick up & throw"};
-
 bool usable(const mat_v5::Variable& v) {
   return v.is_numeric() && !v.complex && !v.logical && (v.dims.size() == 2 || v.dims.size() == 3);
 }
@@ -52,7 +44,8 @@ void label(DepthSequence& d, const std::string& path) {
     d.metadata["labels"] = "none: the file name is not aAA_sSS_eEE_sdepth.mat";
     return;
   }
-  d.metadata["class"] = datasets::class_name(kActions, n[0], "action " + std::to_string(n[0]));
+  d.metadata["class"] =
+      datasets::class_name(datasets::kMsrAction3DActions, n[0], "action " + std::to_string(n[0]));
   d.metadata["action_id"] = std::to_string(n[0]);
   d.metadata["subject"] = std::to_string(n[1]);
   d.metadata["repetition"] = std::to_string(n[2]);
