@@ -6,3 +6,12 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(Ceres 2.0 REQUIRED)
+
+# libsvm ships neither a CMake config nor a .pc file: wrap the header and library found.
+find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
+find_library(LIBSVM_LIBRARY svm REQUIRED)
+add_library(puppet_libsvm INTERFACE)
+target_include_directories(puppet_libsvm SYSTEM INTERFACE ${LIBSVM_INCLUDE_DIR})
+target_link_libraries(puppet_libsvm INTERFACE ${LIBSVM_LIBRARY})
+add_library(LibSVM::svm ALIAS puppet_libsvm)

@@ -4,6 +4,11 @@
 add_library(puppet_runtime STATIC
   src/version.cpp
 )
+# One folder per room: fixed (Q-format math), model (the file, validated in place), jobs
+# (one per step of a frame). Each lists its files in sources.cmake.
+foreach(part fixed model jobs)
+  include(src/${part}/sources.cmake OPTIONAL)
+endforeach()
 target_include_directories(puppet_runtime PUBLIC include PRIVATE src)
 target_link_libraries(puppet_runtime PRIVATE puppet_runtime_warnings)
 target_compile_options(puppet_runtime PRIVATE
