@@ -2,6 +2,7 @@
 // project names is there.
 #include "project/project.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <tuple>
 
@@ -54,21 +55,77 @@ bool operator==(const ProjectClass& a, const ProjectClass& b) {
          std::tie(b.name, b.clip, b.idle, b.examples);
 }
 bool operator==(const ClassifierBudget& a, const ClassifierBudget& b) {
-  return a.kind == b.kind && (a.kind == ClassifierBudget::Kind::None || a.limit == b.limit);
+  bool limited =
+      a.kind == ClassifierBudget::Kind::VectorDims || a.kind == ClassifierBudget::Kind::Bytes;
+  return a.kind == b.kind && (!limited || a.limit == b.limit);
 }
 bool operator==(const ProjectClassifier& a, const ProjectClassifier& b) {
   return std::tie(a.window, a.budget, a.switch_frames, a.rejection_margin, a.kernel, a.c, a.gamma,
-                  a.cross_validation, a.folds) == std::tie(b.window, b.budget, b.switch_frames,
-                                                           b.rejection_margin, b.kernel, b.c,
-                                                           b.gamma, b.cross_validation, b.folds);
+                  a.cross_validation, a.folds, a.still_ends_to_idle) ==
+         std::tie(b.window, b.budget, b.switch_frames, b.rejection_margin, b.kernel, b.c, b.gamma,
+                  b.cross_validation, b.folds, b.still_ends_to_idle);
+}
+bool operator==(const RegressionDriver& a, const RegressionDriver& b) {
+  return std::tie(a.joint, a.channel, a.user) == std::tie(b.joint, b.channel, b.user);
+}
+bool operator==(const ProjectRegression& a, const ProjectRegression& b) {
+  return std::tie(a.drivers, a.forms, a.folds) == std::tie(b.drivers, b.forms, b.folds);
 }
 bool operator==(const ProjectSynthesis& a, const ProjectSynthesis& b) {
   return a.crossfade_frames == b.crossfade_frames && a.ease_frames == b.ease_frames;
 }
 bool operator==(const Project& a, const Project& b) {
-  return std::tie(a.name, a.user, a.character, a.matching, a.pairs, a.classes, a.classifier,
-                  a.synthesis) == std::tie(b.name, b.user, b.character, b.matching, b.pairs,
-                                           b.classes, b.classifier, b.synthesis);
+  return std::tie(a.name, a.user, a.character, a.matching, a.pairs, a.regression, a.classes,
+                  a.classifier, a.synthesis) == std::tie(b.name, b.user, b.character, b.matching,
+                                                         b.pairs, b.regression, b.classes,
+                                                         b.classifier, b.synthesis);
+}
+
+bool is_file_pattern(const std::string& path) {
+  return std::filesystem::path(path).filename().string().find_first_of("*?") != std::string::npos;
+}
+
+namespace {
+
+// '*' matches any run of characters, '?' one character; everything else itself.
+bool matches_pattern(std::string_view pattern, std::string_view name) {
+  std::size_t p = 0, n = 0, star = std::string_view::npos, resume = 0;
+  while (n < name.size()) {
+    if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == name[n])) {
+      ++p, ++n;
+    } else if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      resume = n;
+    } else if (star != std::string_view::npos) {
+      p = star + 1;
+      n = ++resume;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
+}  // namespace
+
+std::vector<std::string> expand_example_files(const ClassExample& example) {
+  const std::string& path = example.file.file.resolved;
+  if (!is_file_pattern(path)) return {path};
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(path).parent_path();
+  std::string pattern = fs::path(path).filename().string();
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir.empty() ? fs::path(".") : dir, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    if (matches_pattern(pattern, it->path().filename().string())) {
+      found.push_back((dir / it->path().filename()).string());
+    }
+  }
+  std::sort(found.begin(), found.end());
+  return found;
 }
 
 std::vector<FormatError> check_project_files(const Project& project) {
@@ -92,7 +149,15 @@ std::vector<FormatError> check_project_files(const Project& project) {
   }
   for (const ProjectClass& c : project.classes) {
     if (c.clip) check(c.clip->file);
-    for (const ClassExample& e : c.examples) check(e.file.file);
+    for (const ClassExample& e : c.examples) {
+      if (!is_file_pattern(e.file.file.resolved)) {
+        check(e.file.file);
+      } else if (expand_example_files(e).empty()) {
+        missing.emplace_back(
+            Location::at_line(file, e.file.file.source.line),
+            e.file.file.source.key + ": no file matches '" + e.file.file.as_written + "'");
+      }
+    }
   }
   return missing;
 }

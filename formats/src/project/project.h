@@ -92,7 +92,9 @@ struct ProjectPair {
 };
 
 struct ClassExample {
-  ProjectClip file;     // recording, dataset file or BVH(#clip)
+  // Recording, dataset file or BVH(#clip). The file name (not the directories) may be a
+  // pattern with '*' and '?': it then stands for every matching file (expand_example_files).
+  ProjectClip file;
   std::string segment;  // only the segments with this label ("" = the whole file)
   std::optional<FrameRange> frames;
   std::string subject;  // for by-subject cross-validation ("" = from the file's metadata)
@@ -102,13 +104,16 @@ struct ProjectClass {
   std::string name;
   std::optional<ProjectClip> clip;  // none: regression only
   bool idle = false;
-  std::vector<ClassExample> examples;  // at least one
+  // At least one, except for the idle class when it takes the still ends of the others'
+  // examples (ProjectClassifier::still_ends_to_idle).
+  std::vector<ClassExample> examples;
   ProjectSource source;
 };
 
 // The classifier's cost limit.
 struct ClassifierBudget {
-  enum class Kind { None, VectorDims, Bytes };
+  // None: not given (the trainer's default budget applies); Unlimited: "none" in the file.
+  enum class Kind { None, Unlimited, VectorDims, Bytes };
   Kind kind = Kind::None;
   std::uint64_t limit = 0;  // support vectors x dimensions, or bytes of the model section
 };
@@ -126,6 +131,26 @@ struct ProjectClassifier {
   std::optional<double> gamma;  // fixed gamma; default: cross-validated
   CrossValidation cross_validation = CrossValidation::BySubject;
   std::size_t folds = 5;
+  // The still lead-in and lead-out of every non-idle example (a person standing before and
+  // after the action) trains the idle class instead of the example's own ("idle"), or stays
+  // with the example ("keep"). Without an idle class there is nowhere to move them.
+  bool still_ends_to_idle = true;
+};
+
+// A fixed choice of which user channel drives one character channel (default: the best
+// fitting channel of the matched user joint).
+struct RegressionDriver {
+  std::string joint;    // character joint
+  std::string channel;  // "x", "y" or "z": a component of the joint's rotation vector
+  std::string user;     // user channel name, e.g. "HandLeft.swing_a" (docs/fit.md)
+  ProjectSource source;
+};
+
+struct ProjectRegression {
+  std::vector<RegressionDriver> drivers;
+  // Forms the fit may choose from: "paper", "centred", "affine" (docs/fit.md).
+  std::vector<std::string> forms{"paper", "centred", "affine"};
+  std::size_t folds = 5;  // held-out blocks for choosing a form
 };
 
 struct ProjectSynthesis {
@@ -144,6 +169,7 @@ struct Project {
   ProjectCharacter character;
   ProjectMatching matching;
   std::vector<ProjectPair> pairs;
+  ProjectRegression regression;
   std::vector<ProjectClass> classes;
   ProjectClassifier classifier;
   ProjectSynthesis synthesis;
@@ -161,6 +187,12 @@ Project parse_project(std::string_view text, const std::string& file_for_errors,
 // written as written).
 std::string format_project(const Project& project);
 void write_project(const std::string& path, const Project& project);
+
+// The files an example stands for, sorted: the file itself, or every regular file in its
+// directory whose name matches the pattern ('*' any run, '?' one character). Empty when a
+// pattern matches nothing.
+std::vector<std::string> expand_example_files(const ClassExample& example);
+bool is_file_pattern(const std::string& path);
 
 // One error per referenced file that does not exist (or is not a regular file), naming the
 // project file, the line, the key and the path. Empty when all are there.
@@ -180,6 +212,8 @@ bool operator==(const ProjectClass& a, const ProjectClass& b);
 bool operator==(const ClassifierBudget& a, const ClassifierBudget& b);
 bool operator==(const ProjectClassifier& a, const ProjectClassifier& b);
 bool operator==(const ProjectSynthesis& a, const ProjectSynthesis& b);
+bool operator==(const RegressionDriver& a, const RegressionDriver& b);
+bool operator==(const ProjectRegression& a, const ProjectRegression& b);
 bool operator==(const Project& a, const Project& b);  // file and base_dir ignored too
 inline bool operator!=(const Project& a, const Project& b) {
   return !(a == b);

@@ -121,6 +121,7 @@ class Reader {
   ClassExample read_example(const Section& s) const;
   void read_classifier(const Section& s, ProjectClassifier& classifier) const;
   void read_synthesis(const Section& s, ProjectSynthesis& synthesis) const;
+  void read_regression(const Section& s, ProjectRegression& regression) const;
   ClassifierBudget parse_budget(const toml::node& n, const std::string& key) const;
 
   std::string file_;
@@ -540,7 +541,7 @@ ProjectClass Reader::read_class(const Section& s) const {
     c.examples.push_back(
         read_example(Section{*tables[i], s.key("example") + "[" + std::to_string(i) + "]"}));
   }
-  if (c.examples.empty()) {
+  if (c.examples.empty() && !c.idle) {
     fail(s.line(), s.path,
          "class " + shown(c.name) +
              " has no examples: give examples = [\"file\", ...] or [[class.example]] tables");
@@ -551,7 +552,12 @@ ProjectClass Reader::read_class(const Section& s) const {
 ClassifierBudget Reader::parse_budget(const toml::node& n, const std::string& key) const {
   ClassifierBudget b;
   const char* forms =
-      "expected a byte count (20000, \"20 KB\", \"16 KiB\") or \"support_vectors*dims <= N\"";
+      "expected a byte count (20000, \"20 KB\", \"16 KiB\"), \"support_vectors*dims <= N\" or "
+      "\"none\"";
+  if (n.is_string() && n.as_string()->get() == "none") {
+    b.kind = ClassifierBudget::Kind::Unlimited;
+    return b;
+  }
   if (n.is_integer()) {
     if (n.as_integer()->get() <= 0) fail(line_of(n), key, "a budget must be positive");
     b.kind = ClassifierBudget::Kind::Bytes;
@@ -598,7 +604,7 @@ ClassifierBudget Reader::parse_budget(const toml::node& n, const std::string& ke
 
 void Reader::read_classifier(const Section& s, ProjectClassifier& c) const {
   check_keys(s, {"window", "budget", "switch_frames", "rejection_margin", "kernel", "C", "gamma",
-                 "cross_validation", "folds"});
+                 "cross_validation", "folds", "still_ends"});
   c.window = static_cast<std::size_t>(opt_integer(s, "window", 1, kMaxFrames).value_or(10));
   if (const toml::node* b = get(s, "budget")) c.budget = parse_budget(*b, s.key("budget"));
   c.switch_frames =
@@ -610,6 +616,57 @@ void Reader::read_classifier(const Section& s, ProjectClassifier& c) const {
   c.cross_validation =
       static_cast<CrossValidation>(choice(s, "cross_validation", {"by-subject", "k-fold"}, 0));
   c.folds = static_cast<std::size_t>(opt_integer(s, "folds", 2, 1000).value_or(5));
+  c.still_ends_to_idle = choice(s, "still_ends", {"idle", "keep"}, 0) == 0;
+}
+
+void Reader::read_regression(const Section& s, ProjectRegression& r) const {
+  check_keys(s, {"drivers", "forms", "folds"});
+  if (get(s, "forms")) {
+    r.forms = string_array(s, "forms");
+    if (r.forms.empty()) fail(line_of(*get(s, "forms")), s.key("forms"), "give at least one form");
+    for (const std::string& form : r.forms) {
+      if (form != "paper" && form != "centred" && form != "affine") {
+        fail(line_of(*get(s, "forms")), s.key("forms"),
+             "unknown form " + shown(form) + " (known: paper, centred, affine)");
+      }
+    }
+  }
+  r.folds = static_cast<std::size_t>(opt_integer(s, "folds", 2, 100).value_or(5));
+  const toml::node* list = get(s, "drivers");
+  if (!list) return;
+  if (!list->is_array()) {
+    fail(line_of(*list), s.key("drivers"),
+         std::string("expected an array of { joint, channel, user } tables, found ") +
+             type_name(*list));
+  }
+  std::size_t i = 0;
+  for (const toml::node& e : *list->as_array()) {
+    std::string key = s.key("drivers") + "[" + std::to_string(i++) + "]";
+    if (!e.is_table()) {
+      fail(line_of(e), key,
+           std::string("expected a { joint, channel, user } table, found ") + type_name(e));
+    }
+    Section d{*e.as_table(), key};
+    check_keys(d, {"joint", "channel", "user"});
+    RegressionDriver driver;
+    driver.source = {key, line_of(e)};
+    driver.joint = req_string(d, "joint");
+    driver.channel = req_string(d, "channel");
+    driver.user = req_string(d, "user");
+    if (driver.channel != "x" && driver.channel != "y" && driver.channel != "z") {
+      fail(line_of(*get(d, "channel")), d.key("channel"),
+           "expected \"x\", \"y\" or \"z\" (a component of the joint's rotation vector), found " +
+               shown(driver.channel));
+    }
+    for (const RegressionDriver& other : r.drivers) {
+      if (other.joint == driver.joint && other.channel == driver.channel) {
+        fail(driver.source.line, key,
+             "channel " + driver.joint + "." + driver.channel + " already has a driver at line " +
+                 std::to_string(other.source.line));
+      }
+    }
+    r.drivers.push_back(std::move(driver));
+  }
 }
 
 void Reader::read_synthesis(const Section& s, ProjectSynthesis& y) const {
@@ -628,8 +685,8 @@ Project Reader::read(std::string_view text) {
     fail(e.source().begin.line, "", "TOML syntax error: " + std::string(e.description()));
   }
   Section top{root, ""};
-  check_keys(top, {"format", "version", "name", "user", "character", "matching", "pair", "class",
-                   "classifier", "synthesis"});
+  check_keys(top, {"format", "version", "name", "user", "character", "matching", "pair",
+                   "regression", "class", "classifier", "synthesis"});
   std::string format = req_string(top, "format");
   if (format != "puppet-project") {
     fail(line_of(*get(top, "format")), "format",
@@ -684,8 +741,19 @@ Project Reader::read(std::string_view text) {
       if (k.idle) idle = &k;
     }
   }
+  if (const toml::table* t = opt_table(top, "regression")) {
+    read_regression(Section{*t, "regression"}, p.regression);
+  }
   if (const toml::table* t = opt_table(top, "classifier")) {
     read_classifier(Section{*t, "classifier"}, p.classifier);
+  }
+  for (const ProjectClass& c : p.classes) {
+    if (c.idle && c.examples.empty() && !p.classifier.still_ends_to_idle) {
+      fail(c.source.line, c.source.key,
+           "idle class " + shown(c.name) +
+               " has no examples and classifier.still_ends = \"keep\" gives it none: give "
+               "examples or let it take the still ends (still_ends = \"idle\")");
+    }
   }
   if (const toml::table* t = opt_table(top, "synthesis")) {
     read_synthesis(Section{*t, "synthesis"}, p.synthesis);

@@ -135,6 +135,8 @@ std::string format_project(const Project& p) {
     w.str("budget", "support_vectors*dims <= " + std::to_string(k.budget.limit));
   } else if (k.budget.kind == ClassifierBudget::Kind::Bytes) {
     w.integer("budget", k.budget.limit);
+  } else if (k.budget.kind == ClassifierBudget::Kind::Unlimited) {
+    w.str("budget", "none");
   }
   w.integer("switch_frames", k.switch_frames);
   w.num("rejection_margin", k.rejection_margin);
@@ -143,6 +145,24 @@ std::string format_project(const Project& p) {
   if (k.gamma) w.num("gamma", *k.gamma);
   w.str("cross_validation", k.cross_validation == CrossValidation::KFold ? "k-fold" : "by-subject");
   w.integer("folds", k.folds);
+  w.str("still_ends", k.still_ends_to_idle ? "idle" : "keep");
+
+  const ProjectRegression& r = p.regression;
+  w.header("[regression]");
+  std::string forms = "[";
+  for (std::size_t i = 0; i < r.forms.size(); ++i)
+    forms += (i ? ", " : "") + toml_string(r.forms[i]);
+  w.key("forms", forms + "]");
+  w.integer("folds", r.folds);
+  if (!r.drivers.empty()) {
+    std::string list = "[";
+    for (std::size_t i = 0; i < r.drivers.size(); ++i) {
+      const RegressionDriver& d = r.drivers[i];
+      list += std::string(i ? ",\n  " : "\n  ") + "{ joint = " + toml_string(d.joint) +
+              ", channel = " + toml_string(d.channel) + ", user = " + toml_string(d.user) + " }";
+    }
+    w.key("drivers", list + "\n]");
+  }
 
   w.header("[synthesis]");
   w.integer("crossfade_frames", p.synthesis.crossfade_frames);

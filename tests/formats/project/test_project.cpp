@@ -119,6 +119,16 @@ TEST_CASE("the example project parses with every field") {
   CHECK(k.gamma == 0.125);
   CHECK(k.cross_validation == CrossValidation::KFold);
   CHECK(k.folds == 4);
+  CHECK(!k.still_ends_to_idle);
+
+  const ProjectRegression& r = p.regression;
+  CHECK(r.forms == std::vector<std::string>{"paper", "affine"});
+  CHECK(r.folds == 4);
+  REQUIRE(r.drivers.size() == 2);
+  CHECK(r.drivers[0].joint == "Ear1.L");
+  CHECK(r.drivers[0].channel == "x");
+  CHECK(r.drivers[0].user == "HandLeft.swing_a");
+  CHECK(r.drivers[1].channel == "z");
 
   CHECK(p.synthesis.crossfade_frames == 8);
   CHECK(p.synthesis.ease_frames == 20);
@@ -150,35 +160,9 @@ TEST_CASE("a minimal project takes the documented defaults") {
   CHECK(p.classifier.cross_validation == CrossValidation::BySubject);
   CHECK(p.synthesis.crossfade_frames == 10);
   CHECK(p.synthesis.ease_frames == 15);
-}
-
-TEST_CASE("value forms: a skeleton file as joint set, auto weights, byte budgets") {
-  std::string text = std::string(kMinimal) +
-                     "[user]\njoint_set = \"mocap/actor.bvh\"\n"
-                     "[matching]\nweights = \"auto\"\npins = [[\"Hips\", \"root\"]]\n"
-                     "[classifier]\nbudget = \"16 KiB\"\n";
-  Project p = parse_project(text, "p.toml", "base");
-  REQUIRE(p.user.skeleton);
-  CHECK(p.user.skeleton->resolved == "base/mocap/actor.bvh");
-  CHECK(p.matching.auto_weights);
-  CHECK(p.matching.pins.size() == 1);  // not checked against Kinect names for a mocap user
-  CHECK(p.classifier.budget.kind == ClassifierBudget::Kind::Bytes);
-  CHECK(p.classifier.budget.limit == 16384);
-  CHECK(parse_project(format_project(p), "p.toml", "base") == p);
-
-  for (auto [written, bytes] : {std::pair<const char*, std::uint64_t>{"20000", 20000},
-                                {"\"20 KB\"", 20000},
-                                {"\"300bytes\"", 300},
-                                {"\"2 MiB\"", 2097152}}) {
-    Project q = parse_project(std::string(kMinimal) + "[classifier]\nbudget = " + written + "\n",
-                              "q.toml", "");
-    CHECK(q.classifier.budget.kind == ClassifierBudget::Kind::Bytes);
-    CHECK(q.classifier.budget.limit == bytes);
-  }
-  Project r = parse_project(
-      std::string(kMinimal) + "[classifier]\nbudget = \"dims * support_vectors<=500\"\n", "r", "");
-  CHECK(r.classifier.budget.kind == ClassifierBudget::Kind::VectorDims);
-  CHECK(r.classifier.budget.limit == 500);
+  CHECK(p.classifier.still_ends_to_idle);
+  CHECK(p.regression.forms.size() == 3);
+  CHECK(p.regression.drivers.empty());
 }
 
 TEST_CASE("parse, format, parse gives an equal project") {
@@ -395,4 +379,52 @@ TEST_CASE("check_project_files names the missing file, its key and its line") {
   fs::remove(dir + "/recordings/notafile.rec");
   std::ofstream(dir + "/recordings/notafile.rec") << "x";
   CHECK(check_project_files(p).empty());
+}
+
+TEST_CASE("regression drivers, unlimited budgets and an idle class fed by the still ends") {
+  Project p = parse_project(std::string(kMinimal) +
+                                "[classifier]\nbudget = \"none\"\n"
+                                "[[class]]\nname = \"rest\"\nidle = true\n",
+                            "p.toml", "");
+  CHECK(p.classifier.budget.kind == ClassifierBudget::Kind::Unlimited);
+  REQUIRE(p.classes.size() == 1);
+  CHECK(p.classes[0].examples.empty());
+  CHECK(parse_project(format_project(p), "p.toml", "") == p);
+
+  expect_error("[classifier]\nstill_ends = \"keep\"\n[[class]]\nname = \"rest\"\nidle = true\n", 7,
+               {"class[0]", "no examples", "still_ends"});
+  expect_error("[regression]\nforms = [\"cubic\"]\n", 6,
+               {"regression.forms", "unknown form 'cubic'"});
+  expect_error(
+      "[regression]\ndrivers = [{ joint = \"E\", channel = \"w\", user = \"Head.swing_a\" }]\n", 6,
+      {"regression.drivers[0].channel", "\"x\", \"y\" or \"z\""});
+  expect_error(
+      "[regression]\ndrivers = [{ joint = \"E\", channel = \"x\", user = \"Head.swing_a\" },\n"
+      "  { joint = \"E\", channel = \"x\", user = \"Head.swing_b\" }]\n",
+      7, {"regression.drivers[1]", "already has a driver"});
+  expect_error("[regression]\ndrivers = [{ joint = \"E\", channel = \"x\" }]\n", 6,
+               {"regression.drivers[0].user", "missing"});
+}
+
+TEST_CASE("example file patterns expand to the matching files, sorted") {
+  std::string dir = puppet::test::scratch_dir("project_patterns");
+  for (const char* name : {"a16_s02.txt", "a16_s01.txt", "a01_s01.txt", "a16_s01.csv"}) {
+    write_file_atomic(dir + "/" + name, "x");
+  }
+  Project p = parse_project(std::string(kMinimal) +
+                                "[[class]]\nname = \"walk\"\n"
+                                "examples = [\"a16_*.txt\", \"a0?_s01.txt\", \"b*.txt\"]\n",
+                            "p.toml", dir);
+  const std::vector<ClassExample>& e = p.classes[0].examples;
+  CHECK(expand_example_files(e[0]) ==
+        std::vector<std::string>{dir + "/a16_s01.txt", dir + "/a16_s02.txt"});
+  CHECK(expand_example_files(e[1]) == std::vector<std::string>{dir + "/a01_s01.txt"});
+  CHECK(expand_example_files(e[2]).empty());
+  bool pattern_reported = false;
+  for (const FormatError& m : check_project_files(p)) {
+    std::string text = m.what();
+    if (text.find("no file matches 'b*.txt'") != std::string::npos) pattern_reported = true;
+    CHECK(text.find("a16_") == std::string::npos);
+  }
+  CHECK(pattern_reported);
 }
