@@ -6,3 +6,4 @@ puppet_add_test(test_match_synthetic SOURCES test_match_synthetic.cpp match_fixt
 puppet_add_test(test_match_realdata SOURCES test_match_realdata.cpp match_fixtures.cpp match_checks.cpp LIBS puppet_trainer REALDATA)
 add_executable(bench_matching bench_matching.cpp)
 target_link_libraries(bench_matching PRIVATE puppet_trainer puppet_desktop_options)
+puppet_add_test(test_fit_user_angles SOURCES test_fit_user_angles.cpp fit_fixtures.cpp LIBS puppet_trainer)

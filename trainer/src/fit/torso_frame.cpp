@@ -55,18 +55,21 @@ TorsoFrame torso_frame(const std::vector<formats::Vec3>& p) {
 TorsoAngles torso_angles(const TorsoFrame& frame) {
   const Eigen::Vector3d l = frame.axes.col(0);
   const Eigen::Vector3d u = frame.axes.col(1);
+  // The torso's turn from its rest frame is split into a twist about +Y (the heading) applied
+  // first and the minimal swing taking +Y to u (the lean) after it. Undoing the swing puts l
+  // back in the horizontal plane, where l = R_y(psi) (-X) = (-cos psi, 0, sin psi). Reading
+  // l itself instead would let a lean on both axes at once move the heading.
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d lean = swing_vector(up, u, -Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d level = rotation_matrix(-lean) * l;
   TorsoAngles angles;
-  // l = R_y(psi) (-X) = (-cos psi, 0, sin psi) for an upright user. l is vertical only when
-  // the trunk lies flat; the heading is then 0.
-  const bool vertical = std::abs(l.x()) < 1e-12 && std::abs(l.z()) < 1e-12;
-  angles.heading = vertical ? 0.0 : std::atan2(l.z(), -l.x());
+  angles.heading = std::atan2(level.z(), -level.x());
   if (angles.heading == -formats::kPi) angles.heading = formats::kPi;  // atan2(-0, -1)
   const double c = std::cos(angles.heading), s = std::sin(angles.heading);
   const Eigen::Vector3d a(-c, 0, s);   // R_y(psi) (-X)
   const Eigen::Vector3d b(-s, 0, -c);  // R_y(psi) (-Z)
-  const Eigen::Vector3d v = swing_vector(Eigen::Vector3d::UnitY(), u, a);
-  angles.lean_forward = v.dot(a);
-  angles.lean_right = v.dot(b);
+  angles.lean_forward = lean.dot(a);
+  angles.lean_right = lean.dot(b);
   return angles;
 }
 

@@ -20,9 +20,11 @@ struct TorsoFrame {
 // positions: the 20 Kinect v1 joints in mm (formats::kv1 order).
 TorsoFrame torso_frame(const std::vector<formats::Vec3>& positions_mm);
 
+// The torso's turn from the rest frame as a twist about +Y (heading) followed by the minimal
+// swing taking +Y to u (lean), the swing read on the heading-turned -X and -Z axes.
 struct TorsoAngles {
-  double lean_forward = 0;  // radians; the swing of u from +Y on the heading-turned -X axis
-  double lean_right = 0;    // radians; the same on the heading-turned -Z axis
+  double lean_forward = 0;  // radians; > 0 leaning toward the user's forward
+  double lean_right = 0;    // radians; > 0 leaning toward the user's right
   double heading = 0;       // radians in (-pi, pi], about +Y; 0 facing the sensor
 };
 
