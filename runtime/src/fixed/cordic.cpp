@@ -1,0 +1,58 @@
+#include "fixed/cordic.h"
+
+#include "fixed/bits.h"
+
+namespace puppet::rt {
+
+uint64_t cordic_vector_angle(uint64_t x, uint64_t y) {
+  // Scale so that the larger input has its top bit at bit 58: the rotations grow the
+  // vector by K * sqrt(2) < 2.33, which stays below 2^61, and the shifted-out bits of the
+  // smaller steps keep 58 bits of precision.
+  const uint64_t larger = x > y ? x : y;
+  if (larger == 0) return 0;
+  const int shift = clz64(larger) - 5;
+  int64_t vx = static_cast<int64_t>(shift >= 0 ? x << shift : x >> -shift);
+  int64_t vy = static_cast<int64_t>(shift >= 0 ? y << shift : y >> -shift);
+  int64_t angle = 0;
+  for (int i = 0; i < kCordicSteps; ++i) {
+    // Rotate toward the x axis; x stays positive, y may overshoot below zero.
+    const int64_t dx = shift_right_floor(vy, i);
+    const int64_t dy = shift_right_floor(vx, i);
+    const int64_t step = static_cast<int64_t>(kCordicAtanTurns[i]);
+    if (vy >= 0) {
+      vx += dx;
+      vy -= dy;
+      angle += step;
+    } else {
+      vx -= dx;
+      vy += dy;
+      angle -= step;
+    }
+  }
+  // The residual can carry the sum a hair past the quadrant's ends.
+  if (angle < 0) return 0;
+  if (angle > (int64_t{1} << 62)) return uint64_t{1} << 62;
+  return static_cast<uint64_t>(angle);
+}
+
+CosSinQ60 cordic_rotate(int64_t angle) {
+  int64_t vx = kCordicInverseGainQ60;
+  int64_t vy = 0;
+  for (int i = 0; i < kCordicSteps; ++i) {
+    const int64_t dx = shift_right_floor(vy, i);
+    const int64_t dy = shift_right_floor(vx, i);
+    const int64_t step = static_cast<int64_t>(kCordicAtanTurns[i]);
+    if (angle >= 0) {
+      vx -= dx;
+      vy += dy;
+      angle -= step;
+    } else {
+      vx += dx;
+      vy -= dy;
+      angle += step;
+    }
+  }
+  return {vx, vy};
+}
+
+}  // namespace puppet::rt
