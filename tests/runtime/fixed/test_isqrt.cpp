@@ -79,17 +79,20 @@ TEST_CASE("isqrt64 is the exact floor over the whole uint64 range") {
 }
 
 TEST_CASE("isqrt64_rounded rounds to nearest up to (2^32 - 1/2)^2, then saturates") {
-  WorstError error("isqrt64_rounded vs sqrt (units)");
+  WorstError error("isqrt64_rounded vs sqrt, up to (2^32 - 1/2)^2 (units)");
+  WorstError saturated("isqrt64_rounded vs sqrt, above (2^32 - 1/2)^2 (units)");
   // (2^32 - 1/2)^2 = 2^64 - 2^32 + 1/4: from 2^64 - 2^32 + 1 on, the root rounds to 2^32.
   constexpr uint64_t kLastExact = UINT64_MAX - 0xFFFFFFFFu;
   auto check = [&](uint64_t x) {
     const uint32_t r = isqrt64_rounded(x);
+    const double e = static_cast<double>(std::sqrt(static_cast<long double>(x)) - r);
     if (x <= kLastExact) {
       REQUIRE(is_rounded_root(x, r));
+      error.add(e, {static_cast<long long>(x >> 1)});
     } else {
       REQUIRE(r == UINT32_MAX);
+      saturated.add(e, {static_cast<long long>(x >> 1)});
     }
-    error.add(std::sqrt(static_cast<long double>(x)) - r, {static_cast<long long>(x >> 1)});
   };
   std::mt19937_64 rng(13);
   for (int i = 0; i < 1000000; ++i) {
@@ -105,6 +108,9 @@ TEST_CASE("isqrt64_rounded rounds to nearest up to (2^32 - 1/2)^2, then saturate
                      UINT64_MAX}) {
     check(x);
   }
+  for (uint64_t k = 0; k < 1000; ++k) check(kLastExact + 1 + k * 4294967);
   error.print();
-  REQUIRE(error.worst() <= 1.0);  // 0.5 below the saturation, up to 1 above it
+  saturated.print();
+  REQUIRE(error.worst() <= 0.5);
+  REQUIRE(saturated.worst() <= 1.0);
 }
