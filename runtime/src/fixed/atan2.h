@@ -9,8 +9,9 @@ namespace puppet::rt {
 
 // The angle of (x, y) in angle_q28_t, in (-pi, pi]: every result lies in
 // [-kPiQ28 + 1, kPiQ28], the half turn itself (y = 0, x < 0) is +kPiQ28, and atan2(0, 0)
-// is 0. Any int32 inputs, INT32_MIN included; only the ratio matters. Within 0.51 LSB of
-// the true angle (docs/runtime/fixed-point.md has the measured figure).
+// is 0. Any int32 inputs, INT32_MIN included; only the ratio matters. Within 0.5 + 2^-19
+// LSB of the true angle, 0.531 for the renamed -kPiQ28 + 1 (docs/runtime/fixed-point.md has
+// the measured figures).
 angle_q28_t atan2_q28(int32_t y, int32_t x);
 
 // The angle of (x_negative ? -x_magnitude : x_magnitude, y_magnitude), y >= 0, in Q64

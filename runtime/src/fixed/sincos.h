@@ -12,7 +12,7 @@ struct SinCosQ30 {
   q30_t cos;
 };
 
-// sin and cos of `angle`, each within 0.51 LSB of the true value and within [-2^30, 2^30]
+// sin and cos of `angle`, each within 0.5 + 2^-17 LSB of the true value and within [-2^30, 2^30]
 // (docs/runtime/fixed-point.md has the measured figure). The argument is reduced exactly:
 // the angle goes to Q64 turns through a 128-bit product, where a turn wraps for free.
 SinCosQ30 sincos_q28(angle_q28_t angle);

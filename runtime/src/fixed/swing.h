@@ -17,7 +17,8 @@ struct Swing {
 // carried by from x to itself. When to = -from exactly, any axis perpendicular to from
 // will do: the result is pi times one (built from the coordinate axis least aligned
 // with from) and axis_defined is false; it is false too when an input is zero (result 0).
-// Near the half turn the axis is ill-conditioned by nature (docs/runtime/fixed-point.md).
+// Within 1.2 LSB up to pi/2 and 1.74 at pi (the cross product is kept exact, so the axis
+// stays well defined right up to the half turn).
 Swing swing_rotvec(Vec3Q30 from, Vec3Q30 to);
 
 // The same rotation as a unit quaternion (the exp map of swing_rotvec).

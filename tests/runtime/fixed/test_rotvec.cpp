@@ -104,15 +104,23 @@ TEST_CASE("quat_from_rotvec is exactly (1, r / 2) near the zero rotation") {
   // For |r| < 2^14 LSB (6e-5 rad) cos(|r|/2) rounds to 1 and sin(|r|/2) / |r| to 1/2:
   // the vector part is r / 2 in q30, which is 2 r as integers. No 0/0 anywhere.
   RandomInputs in(93);
-  for (int i = 0; i < 300000; ++i) {
-    const int bits = 1 + static_cast<int>(in.bits() % 13);
-    const RotVecQ28 r = {in.int_of_width(bits), in.int_of_width(bits), in.int_of_width(bits)};
+  auto check = [](RotVecQ28 r) {
     const QuatQ30 q = quat_from_rotvec(r);
     REQUIRE(q.w == kQ30One);
     REQUIRE(q.x == 2 * r.x);
     REQUIRE(q.y == 2 * r.y);
     REQUIRE(q.z == 2 * r.z);
+  };
+  int checked = 0;
+  while (checked < 300000) {
+    const int bits = 1 + static_cast<int>(in.bits() % 14);
+    const RotVecQ28 r = {in.int_of_width(bits), in.int_of_width(bits), in.int_of_width(bits)};
+    const double length = std::sqrt(1.0 * r.x * r.x + 1.0 * r.y * r.y + 1.0 * r.z * r.z);
+    if (std::lround(length) >= 16384) continue;  // |r| rounds to 2^14 or more
+    check(r);
+    ++checked;
   }
+  for (int32_t k = -16383; k <= 16383; ++k) check({k, 0, 0});
 }
 
 TEST_CASE("quat_to_rotvec (log map) is within its bound over the whole range") {
