@@ -4,6 +4,24 @@
 
 namespace puppet::rt {
 
+namespace {
+
+// One micro-rotation by atan(2^-i), counter-clockwise or clockwise; it also scales the
+// vector by sqrt(1 + 2^-2i), the gain the inverse-gain start cancels.
+void micro_rotate(int64_t& x, int64_t& y, int i, bool counter_clockwise) {
+  const int64_t dx = shift_right_floor(y, i);
+  const int64_t dy = shift_right_floor(x, i);
+  if (counter_clockwise) {
+    x -= dx;
+    y += dy;
+  } else {
+    x += dx;
+    y -= dy;
+  }
+}
+
+}  // namespace
+
 uint64_t cordic_vector_angle(uint64_t x, uint64_t y) {
   // Scale so that the larger input has its top bit at bit 58: the rotations grow the
   // vector by K * sqrt(2) < 2.33, which stays below 2^61, and the shifted-out bits of the
@@ -16,18 +34,10 @@ uint64_t cordic_vector_angle(uint64_t x, uint64_t y) {
   int64_t angle = 0;
   for (int i = 0; i < kCordicSteps; ++i) {
     // Rotate toward the x axis; x stays positive, y may overshoot below zero.
-    const int64_t dx = shift_right_floor(vy, i);
-    const int64_t dy = shift_right_floor(vx, i);
+    const bool counter_clockwise = vy < 0;
+    micro_rotate(vx, vy, i, counter_clockwise);
     const int64_t step = static_cast<int64_t>(kCordicAtanTurns[i]);
-    if (vy >= 0) {
-      vx += dx;
-      vy -= dy;
-      angle += step;
-    } else {
-      vx -= dx;
-      vy += dy;
-      angle -= step;
-    }
+    angle += counter_clockwise ? -step : step;
   }
   // The residual can carry the sum a hair past the quadrant's ends.
   if (angle < 0) return 0;
@@ -39,18 +49,11 @@ CosSinQ60 cordic_rotate(int64_t angle) {
   int64_t vx = kCordicInverseGainQ60;
   int64_t vy = 0;
   for (int i = 0; i < kCordicSteps; ++i) {
-    const int64_t dx = shift_right_floor(vy, i);
-    const int64_t dy = shift_right_floor(vx, i);
+    // Rotate toward the remaining angle, which goes to 0.
+    const bool counter_clockwise = angle >= 0;
+    micro_rotate(vx, vy, i, counter_clockwise);
     const int64_t step = static_cast<int64_t>(kCordicAtanTurns[i]);
-    if (angle >= 0) {
-      vx -= dx;
-      vy += dy;
-      angle -= step;
-    } else {
-      vx += dx;
-      vy -= dy;
-      angle += step;
-    }
+    angle -= counter_clockwise ? step : -step;
   }
   return {vx, vy};
 }

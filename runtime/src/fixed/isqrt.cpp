@@ -2,15 +2,19 @@
 
 namespace puppet::rt {
 
-// Each step decides one bit of the root from the top: with `root` holding the bits found
-// so far (shifted so that trial = root + bit is (2 * found + new_bit) * new_bit in place),
-// the bit is 1 when the remainder still covers the trial. The remainder never exceeds
-// 2 * root, so every value stays within the argument's width.
-uint16_t isqrt32(uint32_t x) {
-  uint32_t root = 0;
-  uint32_t bit = uint32_t{1} << 30;
-  for (int step = 0; step < 16; ++step) {
-    const uint32_t trial = root + bit;
+namespace {
+
+// floor(sqrt(x)) for an unsigned T of 2 * kRootBits bits. Each step decides one bit of
+// the root from the top: `root` holds the bits found so far, shifted so that
+// trial = root + bit is (2 * found + new_bit) * new_bit in place, and the bit is 1 when
+// the remainder still covers the trial. The remainder never exceeds 2 * root, so every
+// value stays within T.
+template <typename T, int kRootBits>
+T digit_by_digit_sqrt(T x) {
+  T root = 0;
+  T bit = T{1} << (2 * kRootBits - 2);
+  for (int step = 0; step < kRootBits; ++step) {
+    const T trial = root + bit;
     if (x >= trial) {
       x -= trial;
       root = (root >> 1) + bit;
@@ -19,23 +23,17 @@ uint16_t isqrt32(uint32_t x) {
     }
     bit >>= 2;
   }
-  return static_cast<uint16_t>(root);
+  return root;
+}
+
+}  // namespace
+
+uint16_t isqrt32(uint32_t x) {
+  return static_cast<uint16_t>(digit_by_digit_sqrt<uint32_t, 16>(x));
 }
 
 uint32_t isqrt64(uint64_t x) {
-  uint64_t root = 0;
-  uint64_t bit = uint64_t{1} << 62;
-  for (int step = 0; step < 32; ++step) {
-    const uint64_t trial = root + bit;
-    if (x >= trial) {
-      x -= trial;
-      root = (root >> 1) + bit;
-    } else {
-      root >>= 1;
-    }
-    bit >>= 2;
-  }
-  return static_cast<uint32_t>(root);
+  return static_cast<uint32_t>(digit_by_digit_sqrt<uint64_t, 32>(x));
 }
 
 uint32_t isqrt64_rounded(uint64_t x) {

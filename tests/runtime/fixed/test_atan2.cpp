@@ -10,7 +10,7 @@
 #include "fixed/atan2.h"
 
 using namespace puppet::rt;
-using puppet::test::WorstError;
+using namespace puppet::test;
 
 namespace {
 

@@ -8,10 +8,7 @@
 #include "fixed/wide.h"
 
 using namespace puppet::rt;
-using puppet::test::floor_shift;
-using puppet::test::int128;
-using puppet::test::round_shift;
-using puppet::test::uint128;
+using namespace puppet::test;
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include "fixed/cordic.h"
 
 using namespace puppet::rt;
-using puppet::test::WorstError;
+using namespace puppet::test;
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include "fixed/exp.h"
 
 using namespace puppet::rt;
-using puppet::test::WorstError;
+using namespace puppet::test;
 
 TEST_CASE("exp_neg_q16_16 is within its bound for every input that gives a nonzero result") {
   WorstError error("exp_neg_q16_16 (LSB of q30)");

@@ -11,8 +11,7 @@
 #include "fixed/isqrt.h"
 
 using namespace puppet::rt;
-using puppet::test::uint128;
-using puppet::test::WorstError;
+using namespace puppet::test;
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "fixed/reciprocal.h"
 
 using namespace puppet::rt;
-using puppet::test::WorstError;
+using namespace puppet::test;
 
 TEST_CASE("reciprocal_normalized is floor((2^63 - 1) / m) over the whole mantissa range") {
   constexpr uint64_t kNumerator = (uint64_t{1} << 63) - 1;

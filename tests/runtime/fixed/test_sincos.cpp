@@ -9,7 +9,7 @@
 #include "fixed/sincos.h"
 
 using namespace puppet::rt;
-using puppet::test::WorstError;
+using namespace puppet::test;
 
 TEST_CASE("sincos_q28 is within its bound over the whole angle range") {
   WorstError sin_error("sin_q28 (LSB of q30)");

@@ -11,8 +11,7 @@
 #include "random_inputs.h"
 
 using namespace puppet::rt;
-using puppet::test::RandomInputs;
-using puppet::test::WorstError;
+using namespace puppet::test;
 
 namespace {
 

@@ -11,11 +11,7 @@
 #include "random_inputs.h"
 
 using namespace puppet::rt;
-using puppet::test::clamp_to_int32;
-using puppet::test::int128;
-using puppet::test::RandomInputs;
-using puppet::test::round_shift;
-using puppet::test::WorstError;
+using namespace puppet::test;
 
 namespace {
 
