@@ -7,7 +7,9 @@
 namespace puppet::rt {
 
 // The matrix of the active rotation v -> q v q* of a unit quaternion q; each entry is one
-// rounding of the exact expression (e.g. 1 - 2(y^2 + z^2)), saturated.
+// rounding of the exact expression (e.g. 1 - 2(y^2 + z^2)), saturated. q is not
+// renormalised: one from quat_normalize (1 LSB per component) gives entries within 8.5 LSB
+// of its rotation's, and rotated unit vectors within 9.4 LSB.
 Mat3Q30 quat_to_matrix(QuatQ30 q);
 
 // m v, each component one rounding of the exact sum, saturated to int32. The vector keeps
