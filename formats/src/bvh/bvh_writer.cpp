@@ -19,7 +19,7 @@ namespace {
 
 // Fixed-point with `decimals` digits, trailing zeros and a bare "-0" dropped; locale-free.
 void append_number(std::string& out, double value, int decimals) {
-  char buffer[64];
+  char buffer[64] = {};
   std::to_chars_result result{buffer, std::errc()};
   if (std::isfinite(value) && std::fabs(value) < 2 * kMaxMagnitude) {
     result =
@@ -29,7 +29,7 @@ void append_number(std::string& out, double value, int decimals) {
   // The reader's bound applies to the number as written (a value converted from millimetres
   // may round onto or off the bound).
   double written = 0;
-  std::from_chars(text.data(), text.data() + text.size(), written);
+  if (!text.empty()) std::from_chars(text.data(), text.data() + text.size(), written);
   if (text.empty() || std::fabs(written) > kMaxMagnitude) {
     refuse("value " + std::to_string(value) + " is not finite or exceeds 1e9");
   }
