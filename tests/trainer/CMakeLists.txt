@@ -7,3 +7,7 @@ puppet_add_test(test_match_realdata SOURCES test_match_realdata.cpp match_fixtur
 add_executable(bench_matching bench_matching.cpp)
 target_link_libraries(bench_matching PRIVATE puppet_trainer puppet_desktop_options)
 puppet_add_test(test_fit_user_angles SOURCES test_fit_user_angles.cpp fit_fixtures.cpp LIBS puppet_trainer)
+puppet_add_test(test_fit_character_angles SOURCES test_fit_character_angles.cpp LIBS puppet_trainer)
+puppet_add_test(test_fit_alignment SOURCES test_fit_alignment.cpp LIBS puppet_trainer)
+puppet_add_test(test_fit_regression SOURCES test_fit_regression.cpp LIBS puppet_trainer)
+puppet_add_test(test_fit_pairs SOURCES test_fit_pairs.cpp fit_fixtures.cpp LIBS puppet_trainer)

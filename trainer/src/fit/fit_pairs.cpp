@@ -111,6 +111,19 @@ PairsFit fit_pairs(const formats::Skeleton& character, const std::vector<Example
     for (int c : user_channels_of_joint(m.user_joint)) align.user_channels.push_back(c);
   }
   for (const auto& entry : fixed_by_channel) align.user_channels.push_back(entry.second);
+  // The channels expected to move together seed the warping: each match's user channels
+  // with its character channels, and each fixed driver with its channel.
+  for (std::size_t m = 0; m < matches.size(); ++m) {
+    for (int c : user_channels_of_joint(matches[m].user_joint)) {
+      for (int axis = 0; axis < kCharacterChannelsPerJoint; ++axis) {
+        align.seeds.emplace_back(c, static_cast<int>(m) * kCharacterChannelsPerJoint + axis);
+      }
+    }
+  }
+  for (const auto& [channel, user] : fixed_by_channel) {
+    align.seeds.emplace_back(
+        user, static_cast<int>(channel.first) * kCharacterChannelsPerJoint + channel.second);
+  }
   std::sort(align.user_channels.begin(), align.user_channels.end());
   align.user_channels.erase(std::unique(align.user_channels.begin(), align.user_channels.end()),
                             align.user_channels.end());

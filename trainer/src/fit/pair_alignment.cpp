@@ -4,12 +4,22 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "fit/canonical_pair.h"
 #include "fit/principal_signal.h"
 #include "fit/time_warping.h"
 
 namespace puppet::trainer {
 
 namespace {
+
+// Three components per side: enough for a few independent motions, too few for the
+// canonical pair to fit noise.
+constexpr int kComponents = 3;
+constexpr int kWarpRounds = 4;
+constexpr std::size_t kMaxSeeds = 64;
+// The slopes count half as much as the values: enough to break ties across flat stretches.
+constexpr double kSlopeWeight = 0.5;
+constexpr double kMinCorrelation = 1e-3;
 
 // The rows' chosen channels as a frames x channels matrix; all channels when none chosen.
 template <typename Row>
@@ -49,23 +59,6 @@ Row interpolate(const std::vector<Row>& rows, double position) {
   return out;
 }
 
-std::vector<double> resample_signal(const std::vector<double>& s, std::size_t rows) {
-  std::vector<double> out(rows);
-  for (std::size_t k = 0; k < rows; ++k) {
-    const double position = resample_position(k, rows, s.size());
-    const std::size_t i = static_cast<std::size_t>(std::floor(position));
-    const std::size_t next = std::min(i + 1, s.size() - 1);
-    out[k] = s[i] + (position - static_cast<double>(i)) * (s[next] - s[i]);
-  }
-  return out;
-}
-
-double correlation(const std::vector<double>& a, const std::vector<double>& b) {
-  double sum = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) sum += a[i] * b[i];
-  return sum;  // both standardised: the sign is all that is used
-}
-
 std::string lengths(std::size_t nu, std::size_t nc) {
   return "user " + std::to_string(nu) + " frames, character " + std::to_string(nc) + " frames";
 }
@@ -86,29 +79,137 @@ AlignedPair resample(const std::vector<UserChannels>& user,
   return out;
 }
 
+// One signal per side for the rows paired so far: the first canonical pair of the two
+// sides' principal components, each standardised. False when nothing correlates.
+bool canonical_signals(const PrincipalScores& user, const PrincipalScores& character,
+                       const std::vector<std::size_t>& user_index,
+                       const std::vector<std::size_t>& character_index, std::vector<double>* u,
+                       std::vector<double>* c, double* correlation) {
+  const Eigen::Index rows = static_cast<Eigen::Index>(user_index.size());
+  Eigen::MatrixXd a(rows, user.scores.cols()), b(rows, character.scores.cols());
+  for (Eigen::Index k = 0; k < rows; ++k) {
+    a.row(k) = user.scores.row(static_cast<Eigen::Index>(user_index[static_cast<std::size_t>(k)]));
+    b.row(k) = character.scores.row(
+        static_cast<Eigen::Index>(character_index[static_cast<std::size_t>(k)]));
+  }
+  const CanonicalPair pair = first_canonical_pair(a, b);
+  *correlation = pair.correlation;
+  const Eigen::VectorXd su = user.scores * pair.a_weights, sc = character.scores * pair.b_weights;
+  u->assign(su.data(), su.data() + su.size());
+  c->assign(sc.data(), sc.data() + sc.size());
+  return pair.correlation > kMinCorrelation && standardise(*u) && standardise(*c);
+}
+
+std::vector<double> column(const Eigen::MatrixXd& m, Eigen::Index c) {
+  return {m.col(c).data(), m.col(c).data() + m.rows()};
+}
+
+template <typename Row>
+std::vector<double> series(const std::vector<Row>& rows, std::size_t channel) {
+  std::vector<double> out;
+  for (const Row& row : rows) out.push_back(row[channel]);
+  return out;
+}
+
+struct Warping {
+  WarpPath path;
+  double correlation = 0;  // of the signals the path was found for
+  int rounds = 0;          // 0: the signals never correlated
+};
+
+// Canonical signals for the pairing, the path for them, again until the path settles.
+Warping refine(const PrincipalScores& user, const PrincipalScores& character, const WarpPath& start,
+               double band) {
+  Warping out;
+  std::vector<std::size_t> user_index = start.a_index, character_index = start.b_index;
+  while (out.rounds < kWarpRounds) {
+    std::vector<double> u, c;
+    double correlation = 0;
+    if (!canonical_signals(user, character, user_index, character_index, &u, &c, &correlation)) {
+      break;
+    }
+    WarpPath next =
+        warp_path(value_and_slope(u, kSlopeWeight), value_and_slope(c, kSlopeWeight), band);
+    ++out.rounds;
+    const bool settled = next.a_index == out.path.a_index && next.b_index == out.path.b_index;
+    out.path = std::move(next);
+    out.correlation = correlation;
+    user_index = out.path.a_index;
+    character_index = out.path.b_index;
+    if (settled) break;
+  }
+  return out;
+}
+
 AlignedPair warp(const std::vector<UserChannels>& user,
                  const std::vector<std::vector<double>>& character, const AlignOptions& options) {
-  const PrincipalSignal u =
-      principal_signal(select(user, options.user_channels, kUserChannelCount, "user"));
-  PrincipalSignal c =
-      principal_signal(select(character, options.character_channels,
-                              static_cast<int>(character.front().size()), "character"));
-  if (u.channels_used == 0 || c.channels_used == 0) {
+  const PrincipalScores u_scores =
+      principal_scores(select(user, options.user_channels, kUserChannelCount, "user"), kComponents);
+  const PrincipalScores c_scores =
+      principal_scores(select(character, options.character_channels,
+                              static_cast<int>(character.front().size()), "character"),
+                       kComponents);
+  auto fall_back = [&](const std::string& why) {
     AlignedPair out = resample(user, character);
-    out.description = std::string("dtw not possible (the ") +
-                      (u.channels_used == 0 ? "user" : "character") +
-                      " side has no varying channel); " + out.description;
+    out.description = "dtw not possible (" + why + "); " + out.description;
     return out;
+  };
+  if (u_scores.channels_used == 0) return fall_back("the user side has no varying channel");
+  if (c_scores.channels_used == 0) return fall_back("the character side has no varying channel");
+  // The two sides' channels are different mixtures (and maps) of one motion, so neither
+  // side's own first component need be the same function of time as the other's. The signals
+  // are the pair of combinations that correlate best over the rows paired so far, and the
+  // pairing is refined until the path stops changing (canonical time warping, one signal per
+  // side). A plain stretch pairs badly when fast motion is warped, so every pairing of one
+  // component per side (either sign) is tried as a start too; the best-correlated end wins.
+  std::vector<Warping> starts;
+  {
+    Warping stretch;
+    const std::size_t rows = std::max(user.size(), character.size());
+    for (std::size_t k = 0; k < rows; ++k) {
+      stretch.path.a_index.push_back(
+          static_cast<std::size_t>(std::lround(resample_position(k, rows, user.size()))));
+      stretch.path.b_index.push_back(
+          static_cast<std::size_t>(std::lround(resample_position(k, rows, character.size()))));
+    }
+    starts.push_back(std::move(stretch));
   }
-  // Principal components have no sign of their own: take the character's that correlates
-  // positively with the user's once both are stretched to the same length.
-  const std::size_t rows = std::max(user.size(), character.size());
-  const bool flipped =
-      correlation(resample_signal(u.values, rows), resample_signal(c.values, rows)) < 0;
-  if (flipped) {
-    for (double& v : c.values) v = -v;
+  auto start_from = [&](std::vector<double> u, std::vector<double> c) {
+    if (!standardise(u) || !standardise(c)) return;
+    for (double sign : {1.0, -1.0}) {
+      std::vector<double> signed_c = c;
+      for (double& v : signed_c) v *= sign;
+      Warping start;
+      start.path = warp_path(value_and_slope(u, kSlopeWeight),
+                             value_and_slope(signed_c, kSlopeWeight), options.dtw_band);
+      starts.push_back(std::move(start));
+    }
+  };
+  for (Eigen::Index k = 0; k < u_scores.scores.cols(); ++k) {
+    for (Eigen::Index m = 0; m < c_scores.scores.cols(); ++m) {
+      start_from(column(u_scores.scores, k), column(c_scores.scores, m));
+    }
   }
-  const WarpPath path = warp_path(u.values, c.values, options.dtw_band);
+  const std::size_t seeds = std::min(options.seeds.size(), kMaxSeeds);
+  for (std::size_t k = 0; k < seeds; ++k) {
+    const auto [u, c] = options.seeds[k];
+    if (u < 0 || u >= kUserChannelCount || c < 0 ||
+        static_cast<std::size_t>(c) >= character.front().size()) {
+      throw std::invalid_argument("alignment: seed (" + std::to_string(u) + ", " +
+                                  std::to_string(c) + ") out of range");
+    }
+    start_from(series(user, static_cast<std::size_t>(u)),
+               series(character, static_cast<std::size_t>(c)));
+  }
+  Warping best;
+  for (const Warping& start : starts) {
+    Warping end = refine(u_scores, c_scores, start.path, options.dtw_band);
+    if (end.correlation > best.correlation) best = std::move(end);
+  }
+  if (best.rounds == 0) return fall_back("no combination of the two sides' channels correlates");
+  const WarpPath& path = best.path;
+  const double correlation = best.correlation;
+  const int rounds = best.rounds;
   AlignedPair out;
   out.method = PairAlignMethod::Dtw;
   out.path_cost = path.cost;
@@ -121,12 +222,17 @@ AlignedPair warp(const std::vector<UserChannels>& user,
   char cost[96];
   std::snprintf(cost, sizeof cost, "path cost %.4g (%.4g per step, standardised units)", path.cost,
                 path.cost / static_cast<double>(path.a_index.size()));
-  out.description = "dtw: " + lengths(user.size(), character.size()) +
-                    "; signals: first principal component of " + std::to_string(u.channels_used) +
-                    " user / " + std::to_string(c.channels_used) +
-                    " character standardised channels" +
-                    (flipped ? " (character sign flipped)" : "") +
-                    "; K = " + std::to_string(path.a_index.size()) + " path steps, " + cost;
+  char fit[48];
+  std::snprintf(fit, sizeof fit, "correlation %.3f", correlation);
+  out.description =
+      "dtw: " + lengths(user.size(), character.size()) + "; signals: the first canonical pair (" +
+      fit + ") of the user's first " + std::to_string(u_scores.scores.cols()) +
+      " and the character's first " + std::to_string(c_scores.scores.cols()) +
+      " principal components (of " + std::to_string(u_scores.channels_used) + " / " +
+      std::to_string(c_scores.channels_used) + " varying standardised channels), " +
+      std::to_string(rounds) +
+      " rounds, value and slope (weight 0.5); K = " + std::to_string(path.a_index.size()) +
+      " path steps, " + cost;
   if (options.dtw_band > 0) {
     char band[48];
     std::snprintf(band, sizeof band, "; band %.3g", options.dtw_band);

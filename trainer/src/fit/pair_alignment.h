@@ -2,13 +2,16 @@
 // K rows that belong together (docs/fit.md, "Alignment").
 //
 //   resample  both series linearly resampled by normalised time to K = max(Nu, Nc) rows.
-//   dtw       dynamic time warping of one signal per side (the first principal component of
-//             that side's standardised channels; the character's sign chosen to correlate
-//             positively with the user's after a linear resample). The K rows are the steps
-//             of the warping path.
+//   dtw       dynamic time warping of one signal per side: the first canonical pair (the
+//             best-correlated combinations) of the two sides' first three principal
+//             components of their standardised channels, refined with the warping path
+//             until the path settles (at most 4 rounds), from several starts (a plain
+//             stretch, each pair of components, each seed pair of channels); the end with
+//             the highest canonical correlation wins. The K rows are the path's steps.
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fit/user_angles.h"
@@ -21,6 +24,9 @@ using PairAlignMethod = formats::PairAlign;
 struct AlignOptions {
   std::vector<int> user_channels;       // what the DTW signal is made of; empty: all 41
   std::vector<int> character_channels;  // indices into a character row; empty: all
+  // (user channel, character row index) pairs expected to move together (a match's
+  // channels): each is tried as a start of the dtw refinement, both signs; at most 64.
+  std::vector<std::pair<int, int>> seeds;
   double dtw_band = 0;  // Sakoe-Chiba band, a fraction of normalised time; <= 0: none
 };
 

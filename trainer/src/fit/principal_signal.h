@@ -1,5 +1,5 @@
-// One 1-D signal that stands for many channels, for time warping: the scores on the first
-// principal component of the standardised channels.
+// Few signals that stand for many channels, for time warping: scores on the leading
+// principal components of the standardised channels.
 #pragma once
 
 #include <Eigen/Core>
@@ -7,16 +7,19 @@
 
 namespace puppet::trainer {
 
-struct PrincipalSignal {
-  std::vector<double> values;  // one per row, standardised (mean 0, standard deviation 1)
-  int channels_used = 0;       // channels that vary (standard deviation above 1e-9)
+struct PrincipalScores {
+  Eigen::MatrixXd scores;  // rows x components, each column standardised
+  int channels_used = 0;   // channels that vary (standard deviation above 1e-9)
 };
 
-// rows: frames x channels. Every channel that varies is standardised; the component's sign
-// makes its largest loading positive. With no varying channel the signal is all zero.
-PrincipalSignal principal_signal(const Eigen::MatrixXd& rows);
+// rows: frames x channels. Every channel that varies is standardised; the scores on the
+// first `components` principal components, largest first, each component's sign making its
+// largest loading positive. Components carrying under 1% of the variance are left out (none
+// at all when no channel varies).
+PrincipalScores principal_scores(const Eigen::MatrixXd& rows, int components);
 
-// Mean 0, standard deviation 1 (population); left as it is when it does not vary.
-void standardise(std::vector<double>& values);
+// Mean 0, standard deviation 1 (population); false (values left as they are) when they do
+// not vary.
+bool standardise(std::vector<double>& values);
 
 }  // namespace puppet::trainer

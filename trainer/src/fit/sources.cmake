@@ -7,6 +7,7 @@ target_sources(puppet_trainer PRIVATE
   src/fit/character_angles.cpp
   src/fit/time_warping.cpp
   src/fit/principal_signal.cpp
+  src/fit/canonical_pair.cpp
   src/fit/pair_alignment.cpp
   src/fit/regression_forms.cpp
   src/fit/form_fit.cpp

@@ -1,5 +1,7 @@
 #include "fit/time_warping.h"
 
+#include "fit/principal_signal.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,9 +10,11 @@
 
 namespace puppet::trainer {
 
-WarpPath warp_path(const std::vector<double>& a, const std::vector<double>& b, double band) {
-  const std::size_t na = a.size(), nb = b.size();
+WarpPath warp_path(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double band) {
+  const std::size_t na = static_cast<std::size_t>(a.rows()),
+                    nb = static_cast<std::size_t>(b.rows());
   if (na == 0 || nb == 0) throw std::invalid_argument("time warping of an empty signal");
+  if (a.cols() != b.cols()) throw std::invalid_argument("time warping: different features");
   constexpr double kMaxCells = 25e6;  // 200 MB of path costs
   if (static_cast<double>(na) * static_cast<double>(nb) > kMaxCells) {
     throw std::invalid_argument("dtw: " + std::to_string(na) + " x " + std::to_string(nb) +
@@ -33,7 +37,10 @@ WarpPath warp_path(const std::vector<double>& a, const std::vector<double>& b, d
         if (j > 0) before = std::min(before, at(i, j - 1));
         if (i > 0 && j > 0) before = std::min(before, at(i - 1, j - 1));
       }
-      at(i, j) = before + std::abs(a[i] - b[j]);
+      at(i, j) =
+          before + (a.row(static_cast<Eigen::Index>(i)) - b.row(static_cast<Eigen::Index>(j)))
+                       .cwiseAbs()
+                       .sum();
     }
   }
   WarpPath path;
@@ -56,6 +63,22 @@ WarpPath warp_path(const std::vector<double>& a, const std::vector<double>& b, d
   std::reverse(path.a_index.begin(), path.a_index.end());
   std::reverse(path.b_index.begin(), path.b_index.end());
   return path;
+}
+
+Eigen::MatrixXd value_and_slope(const std::vector<double>& signal, double weight) {
+  const std::size_t n = signal.size();
+  std::vector<double> slope(n, 0.0);
+  for (std::size_t i = 0; i < n && n > 1; ++i) {
+    const std::size_t before = i > 0 ? i - 1 : 0, after = std::min(i + 1, n - 1);
+    slope[i] = (signal[after] - signal[before]) / static_cast<double>(after - before);
+  }
+  standardise(slope);
+  Eigen::MatrixXd features(static_cast<Eigen::Index>(n), 2);
+  for (std::size_t i = 0; i < n; ++i) {
+    features(static_cast<Eigen::Index>(i), 0) = signal[i];
+    features(static_cast<Eigen::Index>(i), 1) = weight * slope[i];
+  }
+  return features;
 }
 
 }  // namespace puppet::trainer
