@@ -230,8 +230,8 @@ AlignedPair warp(const std::vector<UserChannels>& user,
       " and the character's first " + std::to_string(c_scores.scores.cols()) +
       " principal components (of " + std::to_string(u_scores.channels_used) + " / " +
       std::to_string(c_scores.channels_used) + " varying standardised channels), " +
-      std::to_string(rounds) +
-      " rounds, value and slope (weight 0.5); K = " + std::to_string(path.a_index.size()) +
+      std::to_string(rounds) + " rounds from the best of " + std::to_string(starts.size()) +
+      " starts, value and slope (weight 0.5); K = " + std::to_string(path.a_index.size()) +
       " path steps, " + cost;
   if (options.dtw_band > 0) {
     char band[48];
