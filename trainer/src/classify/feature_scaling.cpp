@@ -1,0 +1,45 @@
+#include "classify/feature_scaling.h"
+
+#include <stdexcept>
+
+namespace puppet::trainer {
+
+double FeatureScaling::apply(std::size_t feature, double value) const {
+  const double lo = min[feature];
+  const double hi = max[feature];
+  if (hi == lo) return 0;
+  if (value == lo) return lower;
+  if (value == hi) return upper;
+  return lower + (upper - lower) * (value - lo) / (hi - lo);
+}
+
+Eigen::VectorXd FeatureScaling::apply(const Eigen::VectorXd& x) const {
+  if (static_cast<std::size_t>(x.size()) != size()) {
+    throw std::invalid_argument("scaling: " + std::to_string(x.size()) + " features, expected " +
+                                std::to_string(size()));
+  }
+  Eigen::VectorXd out(x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) out(i) = apply(static_cast<std::size_t>(i), x(i));
+  return out;
+}
+
+Eigen::MatrixXd FeatureScaling::apply_rows(const Eigen::MatrixXd& x) const {
+  Eigen::MatrixXd out(x.rows(), x.cols());
+  for (Eigen::Index r = 0; r < x.rows(); ++r)
+    out.row(r) = apply(Eigen::VectorXd(x.row(r))).transpose();
+  return out;
+}
+
+FeatureScaling fit_scaling(const Eigen::MatrixXd& x, double lower, double upper) {
+  if (x.rows() == 0) throw std::invalid_argument("scaling: no training rows");
+  FeatureScaling s;
+  s.lower = lower;
+  s.upper = upper;
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    s.min.push_back(x.col(c).minCoeff());
+    s.max.push_back(x.col(c).maxCoeff());
+  }
+  return s;
+}
+
+}  // namespace puppet::trainer

@@ -1,0 +1,24 @@
+// Progress of a long step (grid search, evaluation folds). The library never prints: the
+// CLI passes a callback and shows it on a terminal only.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+namespace puppet::trainer {
+
+struct Progress {
+  std::string stage;  // "grid search", "final model", "evaluation fold 2/3", ...
+  std::size_t done = 0;
+  std::size_t total = 0;
+};
+
+using ProgressFn = std::function<void(const Progress&)>;
+
+inline void report(const ProgressFn& progress, const std::string& stage, std::size_t done,
+                   std::size_t total) {
+  if (progress) progress({stage, done, total});
+}
+
+}  // namespace puppet::trainer
