@@ -50,10 +50,11 @@ void train_project(const test::RealDataSet& msr, const std::string& utk_dir) {
       "training on %zu examples (%zu frames at 30 fps, %d still-end frames to idle), %zu classes:\n"
       "  %.2f s; C %.3g, gamma %.3g (cross-validated, %zu folds by subject, score %.3f);\n"
       "  %zu support vectors x %zu dims (PCA of %zu features), %zu bytes, %zu multiply-adds "
-      "per frame; switching %zu frames, margin %.2f\n\n",
+      "per frame, %zu bytes of workspace; switching %zu frames, margin %.2f\n\n",
       set.sequences.size(), frames, moved, set.class_names.size(), t, c.c, c.gamma, c.search.folds,
       c.search.best_score, c.cost.support_vectors, c.cost.dims, c.cost.input_dims, c.cost.bytes,
-      c.cost.multiply_adds, c.switching.switch_frames, c.switching.rejection_margin);
+      c.cost.multiply_adds, c.cost.workspace_bytes, c.switching.switch_frames,
+      c.switching.rejection_margin);
 }
 
 }  // namespace
