@@ -194,6 +194,18 @@ MethodScores run_nearest_neighbour(const Context& ctx, std::size_t classes,
 
 }  // namespace
 
+std::vector<formats::ClassifierBudget> default_budget_table() {
+  std::vector<formats::ClassifierBudget> out;
+  for (std::uint64_t kib : {4, 8, 16, 32, 0}) {
+    formats::ClassifierBudget b;
+    b.kind =
+        kib ? formats::ClassifierBudget::Kind::Bytes : formats::ClassifierBudget::Kind::Unlimited;
+    b.limit = kib * 1024;
+    out.push_back(b);
+  }
+  return out;
+}
+
 Evaluation leave_subjects_out(const std::vector<LabelledSequence>& sequences,
                               const std::vector<std::string>& class_names,
                               const EvaluationSettings& settings, const ProgressFn& progress) {

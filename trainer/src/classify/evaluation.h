@@ -64,6 +64,10 @@ struct Evaluation {
   std::vector<SwitchingRule> fold_switching;  // the rule each fold's classifier chose
 };
 
+// The budgets of the accuracy-against-cost table a report shows by default: 4, 8, 16 (the
+// default budget) and 32 KiB, and unbudgeted.
+std::vector<formats::ClassifierBudget> default_budget_table();
+
 // Needs examples of at least two subjects. Throws std::invalid_argument otherwise.
 Evaluation leave_subjects_out(const std::vector<LabelledSequence>& sequences,
                               const std::vector<std::string>& class_names,
