@@ -5,8 +5,9 @@ add_library(puppet_runtime STATIC
   src/version.cpp
 )
 # One folder per room: fixed (Q-format math), model (the file, validated in place), jobs
-# (one per step of a frame). Each lists its files in sources.cmake.
-foreach(part fixed model jobs)
+# (one per step of a frame), instance (the C API and the frame's orchestration). Each lists
+# its files in sources.cmake.
+foreach(part fixed model jobs instance)
   include(src/${part}/sources.cmake OPTIONAL)
 endforeach()
 target_include_directories(puppet_runtime PUBLIC include PRIVATE src)

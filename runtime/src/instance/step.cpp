@@ -1,0 +1,147 @@
+// puppet_step: one frame through the jobs, in the order of the method (design.md):
+//
+//   1. the user frame: mirror, tracked joints, impossible values held    user_input.h
+//   2. the user's 60 angle channels                                       UserAnglesJob
+//   3. the regression channels, per character joint                      RegressionJob
+//   4. per joint, how far the user drives it (trust; eases in and out)    user_drive.h
+//   5. the class in force                                                 (see below)
+//   6. the class's pose: its clip at its phase, the regression on top     compose_pose.h
+//      (ClipSampleJob, SynthesisJob); during a cross-fade the old
+//      class's pose too, faded into the new one                          BlendJob
+//   7. the blend limit: no output rotation turns more than max_step      StepLimitJob
+//
+// Step 5 has no classifier job yet: the class in force stays the model's start class (its
+// idle class), so the base pose is that class's (the rest pose for an idle class). The
+// switching, cross-fade and clip clocks below already run on whatever class it gives.
+#include "fixed/reciprocal.h"
+#include "instance/compose_pose.h"
+#include "instance/instance.h"
+#include "instance/user_drive.h"
+#include "jobs/blend_job.h"
+#include "jobs/regression_job.h"
+#include "jobs/step_limit_job.h"
+#include "jobs/user_angles_job.h"
+
+namespace puppet::rt {
+namespace {
+
+void read_angles(puppet_instance& p) {
+  if (!p.input.present) return;  // nobody: the channels keep their last values
+  UserAnglesJob angles;
+  angles.positions = {p.input.positions, kUserJointCount};
+  angles.bones = {p.model.user_bones, kUserBoneCount};
+  angles.channels = {p.user_channels, kUserChannelCount};
+  angles.Run();  // positions are held within +-20 m and the bones were validated
+}
+
+void regress(puppet_instance& p) {
+  RegressionJob regression;
+  regression.user_channels = {p.user_channels, kUserChannelCount};
+  regression.channels = p.model.regression;
+  regression.joints = {p.regressed, p.model.joint_count};
+  regression.Run();
+}
+
+const ClipHeaderRecord* clip_of(const model::ModelView& m, int32_t class_index) {
+  if (class_index < 0 || static_cast<uint32_t>(class_index) >= m.class_count) return nullptr;
+  const uint16_t c = m.classes[class_index].clip;
+  return c == model::kNoClip ? nullptr : m.clip(c).header;
+}
+
+// The class in force after this frame. No classifier job exists yet: it stays as it is.
+int32_t decide_class(const puppet_instance& p) {
+  return p.current.class_index;
+}
+
+// A new class starts its clip from the beginning; the old one fades out where it was.
+void switch_class(puppet_instance& p, int32_t next) {
+  if (p.model.settings->crossfade_frames > 0) {
+    p.fading.class_index = p.current.class_index;
+    p.fading.clock = p.current.clock;
+    p.fade_frame = 0;
+  }
+  p.current.class_index = next;
+  p.current.clock = ClipClock{0};
+}
+
+bool fading(const puppet_instance& p) {
+  return p.fading.class_index != p.current.class_index &&
+         p.fade_frame < p.model.settings->crossfade_frames;
+}
+
+// The target pose of this frame into p.current (faded from p.fading when a fade runs).
+void compose(puppet_instance& p) {
+  const Span<const SynthesisJointRecord> weights = {p.weights, p.model.joint_count};
+  compose_class_pose(p, weights, &p.current);
+  if (!fading(p)) return;
+  compose_class_pose(p, weights, &p.fading);
+  ++p.fade_frame;
+  BlendJob blend;
+  blend.from = {p.fading.rotations, p.model.joint_count};
+  blend.to = {p.current.rotations, p.model.joint_count};
+  blend.weight = static_cast<weight_q15_t>(
+      divide_floor(uint64_t{kWeightOne} * p.fade_frame, p.model.settings->crossfade_frames));
+  blend.rotations = {p.current.rotations, p.model.joint_count};
+  blend.from_translations = {&p.fading.root_mm, 1};
+  blend.to_translations = {&p.current.root_mm, 1};
+  blend.translations = {&p.current.root_mm, 1};
+  blend.Run();
+}
+
+void limit(puppet_instance& p) {
+  StepLimitJob step;
+  step.previous = {p.output, p.model.joint_count};
+  step.target = {p.current.rotations, p.model.joint_count};
+  step.max_step = p.model.settings->max_step_q28;
+  step.rotations = {p.output, p.model.joint_count};
+  step.previous_translations = {&p.output_root_mm, 1};
+  step.target_translations = {&p.current.root_mm, 1};
+  step.max_step_mm = p.model.settings->max_step_mm;
+  step.translations = {&p.output_root_mm, 1};
+  step.Run();
+}
+
+void advance_clocks(puppet_instance& p) {
+  const uint32_t rate = p.model.settings->frame_rate;
+  advance_clock(&p.current.clock, clip_of(p.model, p.current.class_index), rate);
+  if (fading(p)) advance_clock(&p.fading.clock, clip_of(p.model, p.fading.class_index), rate);
+}
+
+}  // namespace
+}  // namespace puppet::rt
+
+extern "C" puppet_status puppet_step(puppet_instance* pointer, const puppet_user_frame* frame,
+                                     puppet_character_pose* pose) {
+  using namespace puppet::rt;
+  puppet_instance* p = instance_from(pointer);
+  if (!p || !frame || !pose || !pose->rotations_q30) return PUPPET_ERROR_NULL_ARGUMENT;
+  if (pose->joint_capacity < p->model.joint_count) return PUPPET_ERROR_BAD_ARGUMENT;
+
+  read_user_frame(*frame, (p->model.settings->flags & model::kSettingsMirror) != 0, &p->input);
+  read_angles(*p);
+  regress(*p);
+  const weight_q15_t drive =
+      update_user_drive(p->model, p->driver_joints, p->input.tracked, p->input.present,
+                        p->ease_step, p->trust, p->weights);
+  const int32_t next = decide_class(*p);
+  if (next != p->current.class_index) switch_class(*p, next);
+  compose(*p);
+  limit(*p);
+  advance_clocks(*p);
+  ++p->frames;
+
+  for (uint32_t j = 0; j < p->model.joint_count; ++j) {
+    const QuatQ30& q = p->output[j];
+    int32_t* out = pose->rotations_q30 + 4 * j;
+    out[0] = q.w;
+    out[1] = q.x;
+    out[2] = q.y;
+    out[3] = q.z;
+  }
+  pose->root_translation_mm[0] = p->output_root_mm.x;
+  pose->root_translation_mm[1] = p->output_root_mm.y;
+  pose->root_translation_mm[2] = p->output_root_mm.z;
+  pose->class_index = static_cast<int16_t>(p->current.class_index);
+  pose->user_weight_q15 = drive;
+  return PUPPET_OK;
+}

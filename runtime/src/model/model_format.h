@@ -1,0 +1,128 @@
+// The model file's fixed layout: header, section table, section ids and the records of the
+// sections the model room owns (settings, strings, skeleton, classes). models/FORMAT.md is
+// the specification; this header is its code and must say the same. The jobs' parameter
+// records (runtime/src/jobs/*.h) are stored as they lay them out, zero-copy.
+//
+// Every struct here is read in place from the model bytes (the model may sit in flash), so
+// each has only fixed-width fields at their natural alignment and no padding the compiler
+// could add: the static_asserts pin every size.
+#pragma once
+
+#include <stddef.h>
+#include <stdint.h>
+
+namespace puppet::rt::model {
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+              "the model file is little-endian and read in place");
+
+// "PUPPETMD".
+constexpr uint8_t kMagic[8] = {'P', 'U', 'P', 'P', 'E', 'T', 'M', 'D'};
+// The format this runtime reads: major must be equal, minor at most this one.
+constexpr uint16_t kFormatMajor = 1;
+constexpr uint16_t kFormatMinor = 0;
+
+// The model's bytes must start on this boundary (every record's alignment divides it).
+constexpr size_t kModelAlignment = 8;
+constexpr uint32_t kSectionAlignment = 8;
+// Far above any real model (the goal is 32 KB); keeps every offset sum inside uint32.
+constexpr uint32_t kMaxModelBytes = 1u << 24;
+constexpr uint16_t kMaxSections = 64;
+
+struct FileHeader {
+  uint8_t magic[8];
+  uint16_t version_major;
+  uint16_t version_minor;
+  uint32_t total_size;     // bytes of the whole model, header included
+  uint32_t payload_crc32;  // CRC-32 (IEEE 802.3) of bytes [sizeof(FileHeader), total_size)
+  uint16_t section_count;
+  uint16_t header_size;  // sizeof(FileHeader)
+  uint32_t flags;        // none defined: 0
+  uint32_t reserved;     // 0
+};
+static_assert(sizeof(FileHeader) == 32, "header layout");
+
+struct SectionEntry {
+  uint32_t id;      // SectionId
+  uint32_t offset;  // from the start of the model; a multiple of kSectionAlignment
+  uint32_t size;    // bytes of the section's content (padding after it not counted)
+  uint32_t count;   // records in the section (each section's meaning: FORMAT.md)
+};
+static_assert(sizeof(SectionEntry) == 16, "section entry layout");
+
+// Section ids. A section appears at most once; which are required: FORMAT.md, "Sections".
+enum SectionId : uint32_t {
+  kSectionSettings = 1,       // one ModelSettings
+  kSectionStrings = 2,        // names (below)
+  kSectionSkeleton = 3,       // SkeletonJoint per character joint
+  kSectionRestRotations = 4,  // QuatQ30 per character joint
+  kSectionClasses = 5,        // ClassRecord per class
+  kSectionUserBones = 6,      // 19 UserBoneRecord (jobs/user_angles_job.h)
+  kSectionRegression = 7,     // RegressionChannelRecord per fitted channel (jobs/regression_job.h)
+  kSectionSynthesis = 8,      // SynthesisJointRecord per character joint (jobs/synthesis_job.h)
+  kSectionOwnedJoints = 9,    // per class, (joints + 31) / 32 uint32 words of owned joints
+  kSectionClipTable = 10,     // ClipEntry per clip
+  kSectionClipData = 11,      // the clips (jobs/clip_sample_job.h), back to back
+};
+
+// kSectionSettings: one record.
+constexpr uint16_t kUserJointSetKinectV1 = 1;
+constexpr uint16_t kSettingsMirror = 1u << 0;  // the character is the user's mirror image
+constexpr uint16_t kNoClass = 0xFFFF;
+struct ModelSettings {
+  uint16_t user_joint_set;    // kUserJointSetKinectV1
+  uint16_t flags;             // kSettings* bits; the others 0
+  uint16_t character_joints;  // J: the count of the per-joint sections
+  uint16_t classes;           // K: the count of the per-class sections (0: regression only)
+  uint16_t idle_class;        // the class the switch starts in, or kNoClass
+  uint16_t frame_rate;        // frames per second the model expects (the Kinect's 30)
+  uint16_t name;              // string index of the model's display name
+  uint16_t crossfade_frames;  // frames over which clips cross-fade when the class changes
+  uint16_t ease_frames;       // frames over which a joint's user drive fades in or out
+  uint16_t reserved0;         // 0
+  int32_t max_step_q28;       // the blend limit: radians per frame an output rotation may turn
+  int32_t max_step_mm;        // ... and millimetres the root may move
+  uint32_t reserved1;         // 0
+};
+static_assert(sizeof(ModelSettings) == 32, "settings layout");
+
+// kSectionStrings: `count` strings. The section starts with count uint32 offsets (from the
+// section's start); the strings follow back to back, each ended by a NUL.
+
+// kSectionSkeleton: one record per character joint, parents before children.
+constexpr uint16_t kJointEndSite = 1u << 0;  // a leaf with no rotation of its own
+constexpr int kRestOffsetFractionBits = 8;   // rest offsets in mm / 2^8
+struct SkeletonJoint {
+  int16_t parent;          // -1 for a root, else lower than the joint's own index
+  uint16_t name;           // string index
+  uint16_t flags;          // kJoint* bits; the others 0
+  uint16_t reserved;       // 0
+  int32_t rest_offset[3];  // from the parent, in the parent's frame, mm * 2^8
+};
+static_assert(sizeof(SkeletonJoint) == 20, "skeleton joint layout");
+
+// kSectionRestRotations: the rest local rotation of each joint (w, x, y, z), unit, q30, as
+// one array so the jobs read it in place.
+
+// kSectionClasses: one record per class, in the trainer's class order.
+constexpr uint16_t kClassIdle = 1u << 0;
+constexpr uint16_t kNoClip = 0xFFFF;
+struct ClassRecord {
+  uint16_t name;      // string index
+  uint16_t clip;      // clip index, or kNoClip (the rest pose is its base: idle, regression only)
+  uint16_t flags;     // kClass* bits; the others 0
+  uint16_t reserved;  // 0
+};
+static_assert(sizeof(ClassRecord) == 8, "class record layout");
+
+// kSectionClipTable: where each clip lies in kSectionClipData. Clips are back to back in
+// table order: clip 0 at offset 0, each next one where the previous ends.
+struct ClipEntry {
+  uint32_t offset;    // from the start of the clip data section, a multiple of 4
+  uint32_t size;      // 12 + 8 N J + 12 N for N keys of J joints
+  uint16_t name;      // string index ("Walk")
+  uint16_t reserved;  // 0
+};
+static_assert(sizeof(ClipEntry) == 12, "clip entry layout");
+
+}  // namespace puppet::rt::model

@@ -1,0 +1,40 @@
+// The state shared by the checks of open_model (one file per group of checks): the bytes
+// being opened, what has been accepted so far, and the problem to fill. Private to model/.
+#pragma once
+
+#include <stdint.h>
+
+#include "model/model_view.h"
+#include "model/problem.h"
+
+namespace puppet::rt::model {
+
+struct Opening {
+  const uint8_t* bytes = nullptr;
+  uint32_t total_size = 0;  // accepted by the header check: total_size <= the buffer's size
+  ModelView view;           // filled step by step
+  Problem* problem = nullptr;
+
+  // The section with this id (data nullptr when absent). Only after the table check.
+  SectionBytes section(uint32_t id) const;
+  // The section, which must be there with `count` records; refuses otherwise.
+  bool require(uint32_t id, uint32_t count, SectionBytes* out);
+  // Starts a message "section 3 (skeleton): " with the given status.
+  Problem& refuse_in(uint32_t section_id, puppet_status why = PUPPET_ERROR_SECTION_CONTENT);
+};
+
+// Each returns false (with the problem filled) at the first thing wrong. open_model runs
+// them in this order; each relies on what the ones before it accepted.
+bool check_header(Opening& o, size_t buffer_size);
+bool check_checksum(Opening& o);
+bool check_section_table(Opening& o);
+bool check_strings(Opening& o);
+bool check_settings(Opening& o);
+bool check_skeleton(Opening& o);  // skeleton, rest rotations
+bool check_clips(Opening& o);     // clip table, clip data
+bool check_classes(Opening& o);   // classes, owned joints
+bool check_user_bones(Opening& o);
+bool check_regression(Opening& o);
+bool check_synthesis(Opening& o);
+
+}  // namespace puppet::rt::model

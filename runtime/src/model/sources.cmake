@@ -1,0 +1,19 @@
+# The model file read in place: layout (model_format.h), validation (open_model.h and the
+# check_*.cpp it runs in order) and the typed view of a valid model (model_view.h).
+target_sources(puppet_runtime PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/crc32.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/problem.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/section_specs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_header.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_table.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_strings.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_settings.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_skeleton.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_clips.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_classes.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_angles.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_synthesis.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/model_view.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/open_model.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/assemble_model.cpp
+)
