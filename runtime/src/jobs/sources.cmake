@@ -2,4 +2,10 @@
 target_sources(puppet_runtime PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/user_torso.cpp
   ${CMAKE_CURRENT_LIST_DIR}/user_angles_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/regression_forms.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/regression_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/clip_sample_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/synthesis_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/blend_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/step_limit_job.cpp
 )
