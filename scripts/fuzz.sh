@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh --fuzz
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DPUPPET_SANITIZE=ON -DPUPPET_FUZZ=ON -DPUPPET_BUILD_TESTS=OFF >/dev/null
-targets=(fuzz_bvh fuzz_gltf fuzz_recording fuzz_recording_csv fuzz_datasets fuzz_project)
+targets=(fuzz_bvh fuzz_gltf fuzz_recording fuzz_recording_csv fuzz_datasets fuzz_project fuzz_model)
 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]}"
 seconds=${FUZZ_SECONDS:-30}
 for t in "${targets[@]}"; do
