@@ -130,7 +130,7 @@ TEST_CASE("alignment: empty or ragged input is refused") {
   CHECK_THROWS_AS(trainer::align_pair(user, {{1.0}, {1.0, 2.0}}, PairAlignMethod::Resample),
                   std::invalid_argument);
   trainer::AlignOptions bad;
-  bad.user_channels = {41};
+  bad.user_channels = {60};
   CHECK_THROWS_AS(trainer::align_pair(user, {{1.0}, {2.0}}, PairAlignMethod::Dtw, bad),
                   std::invalid_argument);
 }

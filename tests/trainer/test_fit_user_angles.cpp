@@ -23,12 +23,13 @@ static double channel(const trainer::UserChannels& c, const char* name) {
   return c[static_cast<std::size_t>(i)];
 }
 
-TEST_CASE("user channels: 41 stable names, two per bone and three for the root") {
-  CHECK(trainer::kUserChannelCount == 41);
+TEST_CASE("user channels: 60 stable names, three per bone and three for the root") {
+  CHECK(trainer::kUserChannelCount == 60);
   CHECK(std::string(trainer::user_channel_name(0)) == "HipCenter.lean_forward");
   CHECK(std::string(trainer::user_channel_name(2)) == "HipCenter.heading");
   CHECK(std::string(trainer::user_channel_name(3)) == "Spine.swing_a");
-  CHECK(std::string(trainer::user_channel_name(40)) == "FootRight.swing_b");
+  CHECK(std::string(trainer::user_channel_name(58)) == "FootRight.swing_b");
+  CHECK(std::string(trainer::user_channel_name(59)) == "FootRight.swing");
   CHECK(trainer::find_user_channel("ElbowLeft.swing_b") ==
         trainer::user_channels_of_joint(kv1::ElbowLeft)[1]);
   CHECK(trainer::find_user_channel("Elbow.swing_b") == -1);
@@ -38,7 +39,7 @@ TEST_CASE("user channels: 41 stable names, two per bone and three for the root")
     CHECK(std::find(of_joint.begin(), of_joint.end(), c) != of_joint.end());
   }
   CHECK(trainer::user_channels_of_joint(kv1::HipCenter).size() == 3);
-  CHECK_THROWS_AS(trainer::user_channel_name(41), std::invalid_argument);
+  CHECK_THROWS_AS(trainer::user_channel_name(60), std::invalid_argument);
   // The forearm reads the wrist, the elbow, the shoulder (its frame) and the torso joints.
   const std::uint32_t read =
       trainer::user_channel_joints(trainer::find_user_channel("WristLeft.swing_a"));

@@ -10,6 +10,7 @@ namespace puppet::trainer::cli {
 void add_inspect(CLI::App& app, int& exit_code);
 void add_convert(CLI::App& app, int& exit_code);
 void add_match(CLI::App& app, int& exit_code);
-
+void add_fit(CLI::App& app, int& exit_code);
+void add_eval(CLI::App& app, int& exit_code);
 
 }  // namespace puppet::trainer::cli

@@ -35,9 +35,9 @@ bool wants_user_frames(const std::string& out) {
 
 formats::Recording mocap_to_recording(const formats::Character& character, const ConvertArgs& a) {
   if (character.clips.size() != 1) {
-    throw formats::FormatError(formats::Location::whole(a.in),
-                               std::to_string(character.clips.size()) +
-                                   " clips: name the one to convert as file#clip");
+    throw formats::FormatError(
+        formats::Location::whole(a.in),
+        std::to_string(character.clips.size()) + " clips: name the one to convert as file#clip");
   }
   formats::JointNameMap map;
   if (!a.map_file.empty()) {

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   cli::add_inspect(app, exit_code);
   cli::add_convert(app, exit_code);
   cli::add_match(app, exit_code);
+  cli::add_fit(app, exit_code);
+  cli::add_eval(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -21,6 +21,7 @@
 #include "project/project.h"
 #include "skeleton/body_frame.h"
 #include "skeleton/canonical_user.h"
+#include "training/project_matching.h"
 
 namespace puppet::trainer::cli {
 
@@ -43,19 +44,14 @@ NamePair parse_pair(const std::string& text, const char* what) {
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
-Eigen::Vector3d axis_or_throw(const std::string& text, const char* what) {
-  auto axis = parse_axis(text);
-  if (!axis) throw std::invalid_argument(std::string(what) + " '" + text + "': expected +X -X +Y -Y +Z -Z");
-  return *axis;
-}
-
 MatchWeights parse_weights(const std::string& text) {
   MatchWeights w;
   std::istringstream in(text);
   char c1 = 0, c2 = 0;
   if (!(in >> w.ori >> c1 >> w.bet >> c2 >> w.per) || c1 != ',' || c2 != ',' || w.ori < 0 ||
       w.bet < 0 || w.per < 0 || w.ori + w.bet + w.per <= 0) {
-    throw std::invalid_argument("--weights '" + text + "': expected ori,bet,per (non-negative) or auto");
+    throw std::invalid_argument("--weights '" + text +
+                                "': expected ori,bet,per (non-negative) or auto");
   }
   return w;
 }
@@ -64,18 +60,24 @@ nlohmann::json to_json(const MatchRig& user, const MatchRig& character, const Ma
   nlohmann::json rows = nlohmann::json::array();
   for (const MatchedPair& p : r.pairs) {
     const bool matched = p.character >= 0;
-    rows.push_back({{"user", user.graph.names[static_cast<std::size_t>(p.user)]},
-                    {"character", matched ? nlohmann::json(character.graph.names[static_cast<std::size_t>(p.character)])
-                                          : nlohmann::json(nullptr)},
-                    {"similarity", matched ? nlohmann::json(p.similarity) : nlohmann::json(nullptr)},
-                    {"k_ori", matched ? nlohmann::json(p.terms.ori) : nlohmann::json(nullptr)},
-                    {"k_bet", matched ? nlohmann::json(p.terms.bet) : nlohmann::json(nullptr)},
-                    {"k_per", matched ? nlohmann::json(p.terms.per) : nlohmann::json(nullptr)},
-                    {"pinned", p.pinned}});
+    rows.push_back(
+        {{"user", user.graph.names[static_cast<std::size_t>(p.user)]},
+         {"character",
+          matched ? nlohmann::json(character.graph.names[static_cast<std::size_t>(p.character)])
+                  : nlohmann::json(nullptr)},
+         {"similarity", matched ? nlohmann::json(p.similarity) : nlohmann::json(nullptr)},
+         {"k_ori", matched ? nlohmann::json(p.terms.ori) : nlohmann::json(nullptr)},
+         {"k_bet", matched ? nlohmann::json(p.terms.bet) : nlohmann::json(nullptr)},
+         {"k_per", matched ? nlohmann::json(p.terms.per) : nlohmann::json(nullptr)},
+         {"pinned", p.pinned}});
   }
   for (int c : r.unmatched_character) {
-    rows.push_back({{"user", nullptr}, {"character", character.graph.names[static_cast<std::size_t>(c)]},
-                    {"similarity", nullptr}, {"k_ori", nullptr}, {"k_bet", nullptr}, {"k_per", nullptr},
+    rows.push_back({{"user", nullptr},
+                    {"character", character.graph.names[static_cast<std::size_t>(c)]},
+                    {"similarity", nullptr},
+                    {"k_ori", nullptr},
+                    {"k_bet", nullptr},
+                    {"k_per", nullptr},
                     {"pinned", false}});
   }
   return rows;
@@ -85,16 +87,15 @@ int run_match(MatchArgs a) {
   MatchOptions options;
   RigOptions rig_options;
   formats::CharacterOptions load;
+  bool auto_weights = false;
   if (!a.project.empty()) {
     const formats::Project p = formats::read_project(a.project);
     options = match_options_from_project(p.matching);
-    if (p.matching.auto_weights && a.weights.empty()) a.weights = "auto";
+    auto_weights = p.matching.auto_weights;
     if (a.character.empty()) a.character = p.character.file.resolved;
     load.scale_to_mm = p.character.scale_to_mm;
     load.exclude_joints = p.character.exclude;
-    if (p.character.up) rig_options.up = axis_or_throw(*p.character.up, "character.up");
-    if (p.character.forward) rig_options.forward = axis_or_throw(*p.character.forward, "character.forward");
-    if (p.character.head) rig_options.head_joint = *p.character.head;
+    rig_options = rig_options_from_project(p.character);
   }
   if (a.character.empty()) throw std::invalid_argument("--character is required (or --project)");
   if (a.method == "paper") options.method = MatchMethod::Paper;
@@ -104,36 +105,31 @@ int run_match(MatchArgs a) {
   if (a.min_similarity) options.min_similarity = *a.min_similarity;
   if (a.scale) load.scale_to_mm = a.scale;
   for (const auto& e : a.exclude) load.exclude_joints.push_back(e);
-  if (!a.up.empty()) rig_options.up = axis_or_throw(a.up, "--up");
-  if (!a.forward.empty()) rig_options.forward = axis_or_throw(a.forward, "--forward");
+  if (!a.up.empty()) rig_options.up = axis_from_text(a.up, "--up");
+  if (!a.forward.empty()) rig_options.forward = axis_from_text(a.forward, "--forward");
   if (!a.head.empty()) rig_options.head_joint = a.head;
-
-  const formats::Character character = formats::load_character(a.character, load);
-  const MatchRig char_rig = prepare_character(character, rig_options);
-  MatchRig user_rig;
-  if (const formats::JointSet* set = formats::builtin_joint_set(a.user)) {
-    user_rig = prepare_user_skeleton(canonical_user_skeleton(*set));
-    user_rig.pose = "canonical " + a.user + " rest pose";
-  } else {
-    user_rig = prepare_character(formats::load_character(a.user));
-  }
-
-  std::string why;
   if (a.weights == "auto") {
-    const AutoWeights aw = choose_weights(user_rig, char_rig, options);
-    options.weights = aw.weights;
-    why = aw.why;
+    auto_weights = true;
   } else if (!a.weights.empty()) {
     options.weights = parse_weights(a.weights);
+    auto_weights = false;
   }
-  const MatchResult result = match_rigs(user_rig, char_rig, options);
+
+  const formats::Character character = formats::load_character(a.character, load);
+  const ProjectMatch match = match_prepared(
+      prepare_user(a.user), prepare_character(character, rig_options), options, auto_weights);
+  const MatchRig& user_rig = match.user;
+  const MatchRig& char_rig = match.character;
+  const MatchResult& result = match.result;
+  options = match.options;
+  const std::string& why = match.weights_why;
   if (a.json) {
     std::cout << to_json(user_rig, char_rig, result).dump(2) << "\n";
     return 0;
   }
-  std::cout << "match " << a.user << " -> " << a.character << " (" << match_method_name(result.method)
-            << " method; weights " << options.weights.ori << "," << options.weights.bet << ","
-            << options.weights.per << ")\n";
+  std::cout << "match " << a.user << " -> " << a.character << " ("
+            << match_method_name(result.method) << " method; weights " << options.weights.ori << ","
+            << options.weights.bet << "," << options.weights.per << ")\n";
   if (!why.empty()) std::cout << "automatic " << why << "\n";
   std::cout << "character pose: " << char_rig.pose << "\n";
   for (const auto& n : char_rig.plan.notes) std::cout << "character " << n << "\n";
@@ -153,17 +149,22 @@ int run_match(MatchArgs a) {
 
 void add_match(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<MatchArgs>();
-  CLI::App* sub = app.add_subcommand("match", "Match user joints to character joints (docs/matching.md)");
+  CLI::App* sub =
+      app.add_subcommand("match", "Match user joints to character joints (docs/matching.md)");
   sub->add_option("--user", args->user, "kinect-v1 | kinect-v2 | a mocap skeleton file (BVH/glTF)");
   sub->add_option("--character", args->character, "Character file (BVH/glTF)");
-  sub->add_option("--project", args->project, "Take [matching] and [character] from a project file");
-  sub->add_option("--method", args->method, "paper | default")->check(CLI::IsMember({"paper", "default"}));
+  sub->add_option("--project", args->project,
+                  "Take [matching] and [character] from a project file");
+  sub->add_option("--method", args->method, "paper | default")
+      ->check(CLI::IsMember({"paper", "default"}));
   sub->add_flag("--json", args->json, "Print the match as a JSON array");
   sub->add_option("--pin", args->pins, "Force a pair USER=CHARACTER (repeatable)");
   sub->add_option("--forbid", args->forbid, "Never make the pair USER=CHARACTER (repeatable)");
-  sub->add_option("--min-similarity", args->min_similarity, "Leave a user joint unmatched below this");
+  sub->add_option("--min-similarity", args->min_similarity,
+                  "Leave a user joint unmatched below this");
   sub->add_option("--weights", args->weights, "ori,bet,per or auto (from the pins)");
-  sub->add_option("--exclude", args->exclude, "Regex of character joint names to drop (repeatable)");
+  sub->add_option("--exclude", args->exclude,
+                  "Regex of character joint names to drop (repeatable)");
   sub->add_option("--scale", args->scale, "Millimetres per character file unit");
   sub->add_option("--up", args->up, "The character's up axis (+X ... -Z)");
   sub->add_option("--forward", args->forward, "The character's forward axis (+X ... -Z)");

@@ -3,4 +3,7 @@ target_sources(puppet-train PRIVATE
   cli/inspect_command.cpp
   cli/convert_command.cpp
   cli/match_command.cpp
+  cli/fit_command.cpp
+  cli/eval_command.cpp
+  cli/progress_line.cpp
   cli/summaries.cpp)

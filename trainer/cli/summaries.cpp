@@ -1,7 +1,7 @@
 #include "summaries.h"
 
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 #include "core/text.h"
@@ -76,8 +76,8 @@ std::string character_summary_text(const formats::Character& character) {
   }
   out << character.clips.size() << (character.clips.size() == 1 ? " clip" : " clips") << "\n";
   for (const formats::Motion& m : character.clips) {
-    out << "  " << m.name << ": " << m.frame_count() << " frames at " << fixed(m.fps, 2)
-        << " fps, " << fixed(m.duration_s(), 2) << " s\n";
+    out << "  " << m.name << ": " << m.frame_count() << " frames at " << fixed(m.fps, 2) << " fps, "
+        << fixed(m.duration_s(), 2) << " s\n";
   }
   return out.str();
 }
@@ -93,9 +93,12 @@ StateCounts count_states(const formats::Recording& r) {
   StateCounts c;
   for (const formats::UserFrame& f : r.frames) {
     for (formats::TrackingState s : f.state) {
-      if (s == formats::TrackingState::Tracked) ++c.tracked;
-      else if (s == formats::TrackingState::Inferred) ++c.inferred;
-      else ++c.not_tracked;
+      if (s == formats::TrackingState::Tracked)
+        ++c.tracked;
+      else if (s == formats::TrackingState::Inferred)
+        ++c.inferred;
+      else
+        ++c.not_tracked;
     }
   }
   return c;
@@ -117,8 +120,8 @@ json recording_summary_json(const formats::Recording& r) {
   double total = c.total() ? static_cast<double>(c.total()) : 1.0;
   json segments = json::array();
   for (const formats::Segment& s : r.segments) {
-    segments.push_back({{"label", s.label}, {"first_frame", s.first_frame},
-                        {"last_frame", s.last_frame}});
+    segments.push_back(
+        {{"label", s.label}, {"first_frame", s.first_frame}, {"last_frame", s.last_frame}});
   }
   return {{"joint_set", r.joints.name},
           {"joint_count", r.joints.size()},
@@ -196,7 +199,8 @@ std::vector<std::string> label_lines(const std::string& content) {
 
 json depth_summary_json(const formats::DepthSequence& d) {
   DepthStats st = depth_stats(d);
-  const double pixels = static_cast<double>(d.width * d.height * std::max<std::size_t>(1, d.frame_count()));
+  const double pixels =
+      static_cast<double>(d.width * d.height * std::max<std::size_t>(1, d.frame_count()));
   return {{"width", d.width},
           {"height", d.height},
           {"frames", d.frame_count()},
@@ -211,7 +215,11 @@ std::string depth_summary_text(const formats::DepthSequence& d) {
   std::ostringstream out;
   out << d.frame_count() << " depth frames of " << d.width << " x " << d.height << " at "
       << fixed(d.fps, 0) << " fps\n"
-      << "foreground pixels per frame " << fixed(d.frame_count() ? static_cast<double>(st.body_pixels) / static_cast<double>(d.frame_count()) : 0.0, 0)
+      << "foreground pixels per frame "
+      << fixed(d.frame_count()
+                   ? static_cast<double>(st.body_pixels) / static_cast<double>(d.frame_count())
+                   : 0.0,
+               0)
       << ", values " << st.min << "-" << st.max << " (0 = background)\n";
   if (!d.metadata.empty()) {
     out << "metadata:\n";
@@ -237,7 +245,9 @@ std::string label_list_summary_text(const std::string& content) {
 
 namespace {
 
-std::string clip_text(const formats::ProjectClip& c) { return c.as_written(); }
+std::string clip_text(const formats::ProjectClip& c) {
+  return c.as_written();
+}
 
 const char* method_name(formats::MatchingMethod m) {
   return m == formats::MatchingMethod::Paper ? "paper" : "default";
@@ -266,11 +276,10 @@ json project_summary_json(const formats::Project& p) {
           {"character", {{"file", p.character.file.as_written}, {"exclude", p.character.exclude}}},
           {"matching",
            {{"method", method_name(p.matching.method)},
-            {"weights", p.matching.auto_weights
-                            ? json("auto")
-                            : json({{"ori", p.matching.w_ori},
-                                    {"bet", p.matching.w_bet},
-                                    {"per", p.matching.w_per}})},
+            {"weights", p.matching.auto_weights ? json("auto")
+                                                : json({{"ori", p.matching.w_ori},
+                                                        {"bet", p.matching.w_bet},
+                                                        {"per", p.matching.w_per}})},
             {"min_similarity", p.matching.min_similarity},
             {"pins", pins}}},
           {"pairs", pairs},
@@ -283,10 +292,10 @@ std::string project_summary_text(const formats::Project& p) {
   out << "user: " << p.user.joint_set << (p.user.mirror ? " (mirrored, kiosk)" : "") << "\n"
       << "character: " << p.character.file.as_written << "\n"
       << "matching: " << method_name(p.matching.method) << " method, "
-      << (p.matching.auto_weights ? std::string("automatic weights")
-                                  : "weights ori " + fixed(p.matching.w_ori, 2) + " bet " +
-                                        fixed(p.matching.w_bet, 2) + " per " +
-                                        fixed(p.matching.w_per, 2))
+      << (p.matching.auto_weights
+              ? std::string("automatic weights")
+              : "weights ori " + fixed(p.matching.w_ori, 2) + " bet " + fixed(p.matching.w_bet, 2) +
+                    " per " + fixed(p.matching.w_per, 2))
       << ", " << p.matching.pins.size() << " pins, " << p.matching.forbid.size() << " forbids\n"
       << p.pairs.size() << " paired examples\n";
   for (const formats::ProjectPair& pair : p.pairs) {

@@ -122,7 +122,7 @@ enum class CrossValidation { BySubject, KFold };
 enum class SvmKernel { Rbf, Linear };
 
 struct ProjectClassifier {
-  std::size_t window = 10;  // frames of recent motion in the features
+  std::size_t window = 30;  // frames of recent motion in the features (1 s at 30 fps)
   ClassifierBudget budget;
   std::size_t switch_frames = 3;  // frames a new class must win in a row
   double rejection_margin = 0.1;  // keep the current class when the winner leads by less

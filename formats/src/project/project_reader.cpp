@@ -605,7 +605,7 @@ ClassifierBudget Reader::parse_budget(const toml::node& n, const std::string& ke
 void Reader::read_classifier(const Section& s, ProjectClassifier& c) const {
   check_keys(s, {"window", "budget", "switch_frames", "rejection_margin", "kernel", "C", "gamma",
                  "cross_validation", "folds", "still_ends"});
-  c.window = static_cast<std::size_t>(opt_integer(s, "window", 1, kMaxFrames).value_or(10));
+  c.window = static_cast<std::size_t>(opt_integer(s, "window", 1, kMaxFrames).value_or(30));
   if (const toml::node* b = get(s, "budget")) c.budget = parse_budget(*b, s.key("budget"));
   c.switch_frames =
       static_cast<std::size_t>(opt_integer(s, "switch_frames", 1, kMaxFrames).value_or(3));

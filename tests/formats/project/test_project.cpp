@@ -151,7 +151,7 @@ TEST_CASE("a minimal project takes the documented defaults") {
   CHECK(p.matching.min_similarity == 0.0);
   CHECK(p.pairs.empty());
   CHECK(p.classes.empty());
-  CHECK(p.classifier.window == 10);
+  CHECK(p.classifier.window == 30);
   CHECK(p.classifier.budget.kind == ClassifierBudget::Kind::None);
   CHECK(p.classifier.switch_frames == 3);
   CHECK(p.classifier.rejection_margin == 0.1);

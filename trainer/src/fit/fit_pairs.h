@@ -1,7 +1,7 @@
 // Step 2 for a whole project: paired examples in, one fitted regression per channel of
 // every matched character joint out (docs/fit.md, "The whole step").
 //
-// Per pair: the user's 41 channels and the matched character joints' channels per frame,
+// Per pair: the user's 60 channels and the matched character joints' channels per frame,
 // aligned in time (resample or dtw). The aligned rows of all pairs are pooled in pair order.
 // Per character channel, each candidate driver (the matched user joint's channels, or the
 // fixed one) is fitted on the rows where the joints it reads were seen (tracked or

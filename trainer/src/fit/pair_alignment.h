@@ -22,7 +22,7 @@ namespace puppet::trainer {
 using PairAlignMethod = formats::PairAlign;
 
 struct AlignOptions {
-  std::vector<int> user_channels;       // what the DTW signal is made of; empty: all 41
+  std::vector<int> user_channels;       // what the DTW signal is made of; empty: all 60
   std::vector<int> character_channels;  // indices into a character row; empty: all
   // (user channel, character row index) pairs expected to move together (a match's
   // channels): each is tried as a start of the dtw refinement, both signs; at most 64.

@@ -16,6 +16,7 @@ namespace {
 
 constexpr double kMinBoneMm = 1.0;
 constexpr int kJoints = kv1::Count;
+constexpr int kBoneChannels = 3;  // swing_a, swing_b, swing
 
 // HipCenter, Spine and ShoulderCenter: the torso frame stands for all three.
 bool is_trunk(int joint) {
@@ -23,7 +24,7 @@ bool is_trunk(int joint) {
 }
 
 int first_channel(int joint) {
-  return joint == kv1::HipCenter ? 0 : 3 + 2 * (joint - 1);
+  return joint == kv1::HipCenter ? 0 : 3 + kBoneChannels * (joint - 1);
 }
 
 // The canonical rest pose's joint positions in kv1 order.
@@ -69,6 +70,7 @@ std::array<std::string, kUserChannelCount> make_names() {
     const std::string& joint = set.names[static_cast<std::size_t>(j)];
     names[static_cast<std::size_t>(first_channel(j))] = joint + ".swing_a";
     names[static_cast<std::size_t>(first_channel(j) + 1)] = joint + ".swing_b";
+    names[static_cast<std::size_t>(first_channel(j) + 2)] = joint + ".swing";
   }
   return names;
 }
@@ -122,6 +124,9 @@ UserChannels user_channels(const formats::UserFrame& frame) {
     segment[static_cast<std::size_t>(j)] = in * rotation_matrix(v);
     channels[static_cast<std::size_t>(first_channel(j))] = v.dot(bone.reference.a);
     channels[static_cast<std::size_t>(first_channel(j) + 1)] = v.dot(bone.reference.b);
+    // The swing angle itself: how far the bone has left its rest direction, whatever the
+    // direction. Defined (and continuous) everywhere, the half turn included.
+    channels[static_cast<std::size_t>(first_channel(j) + 2)] = v.norm();
   }
   return channels;
 }
@@ -140,7 +145,7 @@ int find_user_channel(std::string_view name) {
 
 int user_channel_joint(int channel) {
   check_channel(channel);
-  return channel < 3 ? kv1::HipCenter : 1 + (channel - 3) / 2;
+  return channel < 3 ? kv1::HipCenter : 1 + (channel - 3) / kBoneChannels;
 }
 
 std::vector<int> user_channels_of_joint(int joint) {
@@ -148,7 +153,7 @@ std::vector<int> user_channels_of_joint(int joint) {
     throw std::invalid_argument("Kinect v1 joint " + std::to_string(joint) + " out of range");
   }
   if (joint == kv1::HipCenter) return {0, 1, 2};
-  return {first_channel(joint), first_channel(joint) + 1};
+  return {first_channel(joint), first_channel(joint) + 1, first_channel(joint) + 2};
 }
 
 std::uint32_t user_channel_joints(int channel) {

@@ -1,8 +1,8 @@
-// The user's angle parameters: 41 channels from the 20 Kinect v1 joint positions of one
+// The user's angle parameters: 60 channels from the 20 Kinect v1 joint positions of one
 // frame (docs/fit.md). Channels 0-2 are the root's (HipCenter.lean_forward, lean_right,
-// heading); then two swing channels per bone, in kv1 joint order of the bone's end joint:
-// joint j >= 1 owns channels 3 + 2 (j - 1) (".swing_a") and 4 + 2 (j - 1) (".swing_b").
-// All in radians.
+// heading); then three per bone, in kv1 joint order of the bone's end joint: joint j >= 1
+// owns channels 3 + 3 (j - 1) (".swing_a"), 4 + 3 (j - 1) (".swing_b") and 5 + 3 (j - 1)
+// (".swing", the swing angle |v| >= 0). All in radians.
 #pragma once
 
 #include <array>
@@ -15,7 +15,7 @@
 
 namespace puppet::trainer {
 
-constexpr int kUserChannelCount = 41;
+constexpr int kUserChannelCount = 60;
 using UserChannels = std::array<double, kUserChannelCount>;
 
 // A bone of the Kinect v1 tree, parent -> joint, and its swing reference: r is the bone's
@@ -39,7 +39,7 @@ UserChannels user_channels(const formats::UserFrame& frame);
 const char* user_channel_name(int channel);
 int find_user_channel(std::string_view name);            // -1 when no channel has that name
 int user_channel_joint(int channel);                     // the kv1 joint that owns a channel
-std::vector<int> user_channels_of_joint(int kv1_joint);  // 3 for HipCenter, else 2
+std::vector<int> user_channels_of_joint(int kv1_joint);  // 3 each
 
 // Bit j set: the channel reads kv1 joint j's position (its bone, the frames it is read in).
 std::uint32_t user_channel_joints(int channel);

@@ -1,0 +1,91 @@
+// puppet-train fit PROJECT.toml [--report DIR]: matching, regression and classifier
+// training for a project (training/fit_project.h), a summary on stdout, and the training
+// report (report/fit_report.h) when asked.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "command.h"
+#include "fit/user_angles.h"
+#include "progress_line.h"
+#include "project/project.h"
+#include "report/fit_report.h"
+#include "training/fit_project.h"
+
+namespace puppet::trainer::cli {
+
+namespace {
+
+struct FitArgs {
+  std::string project, report;
+  bool eval = false, no_eval = false, baselines = false;
+};
+
+void print_summary(const FitResult& r) {
+  std::printf("project %s\n", r.name.c_str());
+  std::size_t matched = r.joint_matches.size();
+  std::printf("matching: %zu user joints matched (%s method)\n", matched,
+              match_method_name(r.matching.result.method));
+  if (r.regression) {
+    std::printf("regression: %zu channels\n", r.regression->channels.size());
+    for (const FittedChannel& c : r.regression->channels) {
+      std::printf("  %-22s <- %-24s %-8s held-out %6.2f deg  train %6.2f deg  K %zu%s%s\n",
+                  c.name.c_str(), c.user_channel >= 0 ? user_channel_name(c.user_channel) : "-",
+                  form_name(c.fit.form), c.fit.heldout_rms_deg, c.fit.train_rms_deg, c.fit.frames,
+                  c.fit.note.empty() ? "" : "  ", c.fit.note.c_str());
+    }
+  }
+  if (r.classifier) {
+    const TrainedClassifier& k = *r.classifier;
+    std::printf(
+        "classifier: %zu classes, %zu features -> %zu dims, %zu support vectors, %zu bytes, "
+        "C %g, gamma %g, switch after %zu frames, margin %g\n",
+        r.class_names.size(), k.cost.input_dims, k.cost.dims, k.cost.support_vectors, k.cost.bytes,
+        k.c, k.gamma, k.switching.switch_frames, k.switching.rejection_margin);
+  }
+  if (r.evaluation) {
+    const MethodScores& s = r.evaluation->classifier;
+    std::printf(
+        "leave-subjects-out (%zu folds): per frame %.3f, after the window %.3f, per clip %.3f\n",
+        r.evaluation->fold_subjects.size(), s.frame_accuracy(), s.frame_accuracy_after_window(),
+        s.clip_accuracy());
+  }
+  for (const std::string& n : r.notes) std::printf("note: %s\n", n.c_str());
+  std::printf("fit took %.2f s\n", r.timings.total_s);
+}
+
+int run_fit(const FitArgs& a) {
+  const formats::Project project = formats::read_project(a.project);
+  FitOptions options;
+  // The evaluation is the slow part: run it for a report (its confusion matrices and the
+  // accuracy-against-budget table) or when asked.
+  options.evaluate = (a.eval || !a.report.empty()) && !a.no_eval;
+  options.baselines = a.baselines;
+  options.budget_table = !a.report.empty();
+  options.progress = terminal_progress();
+  const FitResult result = fit_project(project, options);
+  end_progress();
+  print_summary(result);
+  if (!a.report.empty()) {
+    write_report(a.report, result);
+    std::printf("report: %s/report.html, %s/report.json\n", a.report.c_str(), a.report.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_fit(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<FitArgs>();
+  CLI::App* sub = app.add_subcommand("fit", "Fit a project: matching, regression, classifier");
+  sub->add_option("project", args->project, "The project file (TOML)")->required();
+  sub->add_option("--report", args->report,
+                  "Write report.html and report.json into this directory");
+  sub->add_flag("--eval", args->eval,
+                "Run the leave-subjects-out evaluation (always with --report)");
+  sub->add_flag("--no-eval", args->no_eval, "No evaluation, not even for the report");
+  sub->add_flag("--baselines", args->baselines, "Evaluate the 1-NN and linear SVM baselines too");
+  sub->callback([args, &exit_code] { exit_code = run_fit(*args); });
+}
+
+}  // namespace puppet::trainer::cli
