@@ -1,6 +1,7 @@
 # The whole of `fit` on projects: the project-made tiny project (errors, end to end) and the
 # real project of the fit issue (MSR Action3D + UTKinect driving the Husky).
 add_library(puppet_training_fixtures STATIC tiny_project.cpp husky_project.cpp)
+target_include_directories(puppet_training_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(puppet_training_fixtures PUBLIC puppet_trainer puppet_test_main
                                                PRIVATE puppet_desktop_options)
 puppet_add_test(test_fit_errors SOURCES test_fit_errors.cpp LIBS puppet_training_fixtures)
