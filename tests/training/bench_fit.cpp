@@ -2,8 +2,11 @@
 // measured in one process: the project is written, then fitted three times without the
 // leave-subjects-out evaluation (what `puppet-train fit` always does) and once with it.
 // Prints figures; asserts nothing (the goal, <= 10 s on a 2-core machine, is read off).
+// Wall time depends on what else the machine runs; the process's CPU time does not (fit is
+// single-threaded), so both are printed.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 
 #include "husky_project.h"
 #include "project/project.h"
@@ -14,9 +17,14 @@ using namespace puppet;
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+struct Clock {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  std::clock_t cpu = std::clock();
+  double wall_s() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+  }
+  double cpu_s() const { return static_cast<double>(std::clock() - cpu) / CLOCKS_PER_SEC; }
+};
 
 }  // namespace
 
@@ -27,20 +35,23 @@ int main() {
   std::printf("project: %s\n", made.project.c_str());
   trainer::FitOptions quick;
   quick.evaluate = false;
-  double best = 1e9;
+  double best_wall = 1e9, best_cpu = 1e9;
   for (int run = 0; run < 3; ++run) {
-    const auto start = std::chrono::steady_clock::now();
+    const Clock clock;
     const trainer::FitResult r = trainer::fit_project(project, quick);
-    const double s = seconds_since(start);
-    best = std::min(best, s);
-    std::printf("fit run %d: %.2f s (load %.2f, matching %.2f, regression %.2f, classifier %.2f)\n",
-                run + 1, s, r.timings.load_s, r.timings.matching_s, r.timings.regression_s,
-                r.timings.classifier_s);
+    best_wall = std::min(best_wall, clock.wall_s());
+    best_cpu = std::min(best_cpu, clock.cpu_s());
+    std::printf(
+        "fit run %d: wall %.2f s, cpu %.2f s (wall: load %.2f, matching %.2f, regression "
+        "%.2f, classifier %.2f)\n",
+        run + 1, clock.wall_s(), clock.cpu_s(), r.timings.load_s, r.timings.matching_s,
+        r.timings.regression_s, r.timings.classifier_s);
   }
-  std::printf("fit, best of 3: %.2f s (goal <= 10 s)\n", best);
-  const auto start = std::chrono::steady_clock::now();
+  std::printf("fit, best of 3: wall %.2f s, cpu %.2f s (goal <= 10 s)\n", best_wall, best_cpu);
+  const Clock clock;
   const trainer::FitResult r = trainer::fit_project(project);
-  std::printf("fit with the leave-subjects-out evaluation: %.2f s (evaluation %.2f s)\n",
-              seconds_since(start), r.timings.evaluation_s);
+  std::printf("fit with the leave-subjects-out evaluation: wall %.2f s, cpu %.2f s\n",
+              clock.wall_s(), clock.cpu_s());
+  (void)r;
   return 0;
 }
