@@ -1,7 +1,7 @@
 #include "jobs/blend_job.h"
 
 #include "fixed/quat.h"
-#include "jobs/interpolate.h"
+#include "jobs/positions.h"
 
 namespace puppet::rt {
 

@@ -3,7 +3,7 @@
 #include "fixed/bits.h"
 #include "fixed/quat.h"
 #include "fixed/reciprocal.h"
-#include "jobs/interpolate.h"
+#include "jobs/positions.h"
 
 namespace puppet::rt {
 

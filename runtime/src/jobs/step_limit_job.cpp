@@ -5,15 +5,11 @@
 #include "fixed/reciprocal.h"
 #include "fixed/rotvec.h"
 #include "fixed/vec3.h"
+#include "jobs/positions.h"
 
 namespace puppet::rt {
 
 namespace {
-
-bool within_range(Vec3Mm p) {
-  const uint32_t limit = kStepLimitMaxCoordinateMm;
-  return magnitude32(p.x) <= limit && magnitude32(p.y) <= limit && magnitude32(p.z) <= limit;
-}
 
 // c * step / length, rounded, for |c| <= length and 0 <= step < length (so it fits).
 int32_t shorten(int32_t c, uint32_t step, uint32_t length) {
@@ -54,7 +50,8 @@ bool StepLimitJob::Validate() const {
     return false;
   }
   for (size_t j = 0; j < translations.size; ++j) {
-    if (!within_range(previous_translations[j]) || !within_range(target_translations[j])) {
+    if (!within_mm(previous_translations[j], kStepLimitMaxCoordinateMm) ||
+        !within_mm(target_translations[j], kStepLimitMaxCoordinateMm)) {
       return false;
     }
   }

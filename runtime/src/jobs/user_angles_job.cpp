@@ -6,26 +6,17 @@
 #include "fixed/rotvec.h"
 #include "fixed/swing.h"
 #include "fixed/vec3.h"
-#include "fixed/wide.h"
+#include "jobs/positions.h"
 #include "jobs/user_torso.h"
 
 namespace puppet::rt {
 
 namespace {
 
-bool within_range(Vec3Mm p) {
-  const uint32_t limit = kUserMaxCoordinateMm;
-  return magnitude32(p.x) <= limit && magnitude32(p.y) <= limit && magnitude32(p.z) <= limit;
-}
-
-// v . axis in angle_q28_t for the axis in q30: one rounding of the exact sum, saturated
-// (only a table of non-unit axes could reach the limit).
+// v . axis in angle_q28_t for the axis in q30: the q30 dot product's one rounding of the
+// exact sum, shifted by 30, leaves v's format (Q28 * Q30 / 2^30 = Q28).
 angle_q28_t project(RotVecQ28 v, Vec3Q30 axis) {
-  WideSum sum;
-  sum.add_product(v.x, axis.x);
-  sum.add_product(v.y, axis.y);
-  sum.add_product(v.z, axis.z);
-  return sum.round_shift_saturated(30);
+  return dot_q30({v.x, v.y, v.z}, axis);
 }
 
 // pi * a: the swing of a bone exactly against its reference (docs/fit.md).
@@ -44,7 +35,7 @@ bool UserAnglesJob::Validate() const {
     return false;
   }
   for (size_t j = 0; j < positions.size; ++j) {
-    if (!within_range(positions[j])) return false;
+    if (!within_mm(positions[j], kUserMaxCoordinateMm)) return false;
   }
   for (size_t i = 0; i < bones.size; ++i) {
     const UserBoneRecord& bone = bones[i];

@@ -25,3 +25,4 @@ if(NOT PUPPET_RUNTIME_ONLY)
   puppet_jobs_test(test_runtime_jobs_clip_realdata SOURCES test_clip_realdata.cpp
     LIBS puppet_runtime puppet_formats REALDATA)
 endif()
+puppet_jobs_test(test_runtime_jobs_golden SOURCES test_golden.cpp LIBS puppet_runtime)

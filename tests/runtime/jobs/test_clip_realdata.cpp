@@ -7,7 +7,7 @@
 
 #include <algorithm>
 
-#include "clip_quantise.h"
+#include "clip_reference.h"
 #include "error_stats.h"
 #include "inputs/inputs.h"
 #include "test_paths.h"
@@ -56,13 +56,21 @@ TEST_CASE("sampling the Husky's walk matches slerp of its keys") {
   const size_t frames = walk->frame_count(), joints = walk->joint_count;
   REQUIRE(frames >= 2);
 
-  ClipHeaderRecord header{};
-  header.frame_count = static_cast<uint16_t>(frames);
-  header.joint_count = static_cast<uint16_t>(joints);
-  header.fps = static_cast<int32_t>(std::lround(walk->fps * 65536));
-  header.flags = kClipLoop;
-  std::vector<ClipKeyRecord> keys;
-  std::vector<Vec3Mm> translations;
+  StoredClip clip;
+  clip.header.frame_count = static_cast<uint16_t>(frames);
+  clip.header.joint_count = static_cast<uint16_t>(joints);
+  clip.header.fps = static_cast<int32_t>(std::lround(walk->fps * 65536));
+  clip.header.flags = kClipLoop;
+  // The walk is in place (joint 0 never moves), so the translation track stored is the first
+  // joint whose translation does move: the lerp is then tried on a real path.
+  size_t moving = 0;
+  for (size_t j = 0; j < joints && moving == 0; ++j) {
+    for (size_t f = 1; f < frames; ++f) {
+      const formats::Vec3 a = walk->translation(0, j), b = walk->translation(f, j);
+      if (a.x != b.x || a.y != b.y || a.z != b.z) moving = j;
+    }
+  }
+  std::vector<ClipKeyRecord>& keys = clip.keys;
   WorstError stored{"q15 keys (8 bytes) against the unquantised keys (degrees)"};
   WorstError three{"smallest-three keys (6 bytes) against the unquantised keys (degrees)"};
   for (size_t f = 0; f < frames; ++f) {
@@ -74,31 +82,22 @@ TEST_CASE("sampling the Husky's walk matches slerp of its keys") {
       three.add(angle_between(smallest_three_round_trip(q), q) * kRadToDeg,
                 {(long long)f, (long long)j});
     }
-    const formats::Vec3 t = walk->translation(f, 0);
-    translations.push_back({static_cast<int32_t>(std::lround(t.x)),
-                            static_cast<int32_t>(std::lround(t.y)),
-                            static_cast<int32_t>(std::lround(t.z))});
+    const formats::Vec3 t = walk->translation(f, moving);
+    clip.translations.push_back({static_cast<int32_t>(std::lround(t.x)),
+                                 static_cast<int32_t>(std::lround(t.y)),
+                                 static_cast<int32_t>(std::lround(t.z))});
   }
 
   WorstError own{"ClipSampleJob against double nlerp of the stored keys (micro-degrees)"};
   WorstError total{"ClipSampleJob against double slerp of the unquantised keys (degrees)"};
-  WorstError root{"root translation against double lerp of the unrounded path (mm)"};
-  std::vector<QuatQ30> out(joints);
+  WorstError root{"translation against double lerp of the unrounded path (mm)"};
+  std::vector<QuatQ30> out;
   Vec3Mm translation{};
   for (size_t f = 0; f + 1 < frames; ++f) {
     for (int k = 0; k < 10; ++k) {
       const int32_t time = static_cast<int32_t>(std::lround((f + k / 10.0) / walk->fps * 65536));
-      ClipSampleJob job;
-      job.clip = &header;
-      job.keys = {keys.data(), keys.size()};
-      job.translations = {translations.data(), translations.size()};
-      job.time = time;
-      job.rotations = {out.data(), out.size()};
-      job.translation = &translation;
-      REQUIRE(job.Run());
-      const long double pos = clip_frame_position(header, time);
-      size_t g = std::min(static_cast<size_t>(pos), frames - 2);
-      const double t = static_cast<double>(pos - g);
+      REQUIRE(clip.sample(time, out, &translation));
+      const auto [g, t] = key_pair(clip.header, clip_frame_position(clip.header, time));
       for (size_t j = 0; j < joints; ++j) {
         const DQuat got = from_q30(out[j]);
         own.add(angle_between(got, nlerp(widened_key(keys[g * joints + j]),
@@ -109,14 +108,16 @@ TEST_CASE("sampling the Husky's walk matches slerp of its keys") {
             slerp(to_dquat(walk->rotation(g, j)), to_dquat(walk->rotation(g + 1, j)), t);
         total.add(angle_between(got, reference) * kRadToDeg, {time, (long long)j});
       }
-      const formats::Vec3 a = walk->translation(g, 0), b = walk->translation(g + 1, 0);
+      const formats::Vec3 a = walk->translation(g, moving), b = walk->translation(g + 1, moving);
       root.add(translation.x - (a.x + (b.x - a.x) * t), {time, 0});
       root.add(translation.y - (a.y + (b.y - a.y) * t), {time, 1});
       root.add(translation.z - (a.z + (b.z - a.z) * t), {time, 2});
     }
   }
-  std::printf("[measured] Husky %s: %zu frames at %.1f fps, %zu joints\n", walk->name.c_str(),
-              frames, walk->fps, joints);
+  std::printf(
+      "[measured] Husky %s: %zu frames at %.1f fps, %zu joints; translation of joint %zu (%s)\n",
+      walk->name.c_str(), frames, walk->fps, joints, moving,
+      husky.skeleton.joints[moving].name.c_str());
   stored.print();
   three.print();
   own.print();

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "clip_quantise.h"
+#include "clip_reference.h"
 #include "error_stats.h"
 
 using namespace puppet::rt;
@@ -16,11 +16,8 @@ using namespace puppet::test;
 
 namespace {
 
-struct SyntheticClip {
-  ClipHeaderRecord header{};
-  std::vector<DQuat> exact;  // frame-major
-  std::vector<ClipKeyRecord> keys;
-  std::vector<Vec3Mm> translations;
+struct SyntheticClip : StoredClip {
+  std::vector<DQuat> exact;  // the unquantised keys, frame-major
 };
 
 // Each joint turns up to `step` rad per frame about a slowly wandering axis.
@@ -63,20 +60,10 @@ struct SampleErrors {
 
 void sample(const SyntheticClip& clip, int32_t time, SampleErrors& errors) {
   const size_t joints = clip.header.joint_count;
-  std::vector<QuatQ30> out(joints);
+  std::vector<QuatQ30> out;
   Vec3Mm translation{};
-  ClipSampleJob job;
-  job.clip = &clip.header;
-  job.keys = {clip.keys.data(), clip.keys.size()};
-  job.translations = {clip.translations.data(), clip.translations.size()};
-  job.time = time;
-  job.rotations = {out.data(), out.size()};
-  job.translation = &translation;
-  REQUIRE(job.Run());
-  const long double pos = clip_frame_position(clip.header, time);
-  size_t f = static_cast<size_t>(pos);
-  if (f + 1 >= clip.header.frame_count) f = clip.header.frame_count - 2u;
-  const double t = static_cast<double>(pos - f);
+  REQUIRE(clip.sample(time, out, &translation));
+  const auto [f, t] = key_pair(clip.header, clip_frame_position(clip.header, time));
   for (size_t j = 0; j < joints; ++j) {
     // The keys as stored (not renormalised: the sampler blends them as they are).
     const DQuat a = widened_key(clip.keys[f * joints + j]);
@@ -122,16 +109,9 @@ TEST_CASE("clip sampling: loop wraps, clamp holds the ends, one key is a still p
   SyntheticClip clip = make_clip(10, 2, 0.1, true, 4);
   const int32_t duration = clip_duration(clip.header);
   auto run = [&](int32_t time) {
-    std::vector<QuatQ30> out(2);
+    std::vector<QuatQ30> out;
     Vec3Mm translation{};
-    ClipSampleJob job;
-    job.clip = &clip.header;
-    job.keys = {clip.keys.data(), clip.keys.size()};
-    job.translations = {clip.translations.data(), clip.translations.size()};
-    job.time = time;
-    job.rotations = {out.data(), out.size()};
-    job.translation = &translation;
-    REQUIRE(job.Run());
+    REQUIRE(clip.sample(time, out, &translation));
     return std::make_pair(out[1], translation);
   };
   // 9 frames at 30 fps = 0.3 s = 19660.8 units: loop times one span apart agree to the

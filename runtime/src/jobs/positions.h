@@ -1,4 +1,5 @@
-// Interpolation of positions shared by the jobs that sample and blend poses. Internal.
+// Positions (mm) as the jobs that read, sample and blend them share them: the range check
+// that keeps differences within int32, and linear interpolation. Internal.
 #pragma once
 
 #include <stdint.h>
@@ -7,6 +8,11 @@
 #include "fixed/types.h"
 
 namespace puppet::rt {
+
+// Every coordinate within +-limit mm.
+inline bool within_mm(Vec3Mm p, uint32_t limit) {
+  return magnitude32(p.x) <= limit && magnitude32(p.y) <= limit && magnitude32(p.z) <= limit;
+}
 
 // a + (b - a) t, rounded, for t in q30 within [0, 1]: the result lies between a and b.
 inline mm_t lerp_mm(mm_t a, mm_t b, q30_t t) {
