@@ -6,6 +6,7 @@
 #include <string>
 
 #include "command.h"
+#include "export/export_model.h"
 #include "fit/user_angles.h"
 #include "progress_line.h"
 #include "project/project.h"
@@ -17,7 +18,7 @@ namespace puppet::trainer::cli {
 namespace {
 
 struct FitArgs {
-  std::string project, report;
+  std::string project, report, model;
   bool eval = false, no_eval = false, baselines = false;
 };
 
@@ -54,6 +55,24 @@ void print_summary(const FitResult& r) {
   std::printf("fit took %.2f s\n", r.timings.total_s);
 }
 
+// The model file, checked against the trainer before it is written (export/export_model.h);
+// a failed check prints its figures and throws, leaving no file.
+void write_model(const FitResult& result, const formats::Project& project,
+                 const std::string& path) {
+  try {
+    const ExportResult r = export_model(result, project, path);
+    for (const std::string& line : describe_export(r, kExportToleranceDeg)) {
+      std::printf("%s\n", line.c_str());
+    }
+    std::printf("model: %s\n", path.c_str());
+  } catch (const ExportCheckFailed& e) {
+    for (const std::string& line : describe_export(e.result(), kExportToleranceDeg)) {
+      std::printf("%s\n", line.c_str());
+    }
+    throw;
+  }
+}
+
 int run_fit(const FitArgs& a) {
   const formats::Project project = formats::read_project(a.project);
   FitOptions options;
@@ -66,6 +85,7 @@ int run_fit(const FitArgs& a) {
   const FitResult result = fit_project(project, options);
   end_progress();
   print_summary(result);
+  if (!a.model.empty()) write_model(result, project, a.model);
   if (!a.report.empty()) {
     write_report(a.report, result);
     std::printf("report: %s/report.html, %s/report.json\n", a.report.c_str(), a.report.c_str());
@@ -79,6 +99,8 @@ void add_fit(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<FitArgs>();
   CLI::App* sub = app.add_subcommand("fit", "Fit a project: matching, regression, classifier");
   sub->add_option("project", args->project, "The project file (TOML)")->required();
+  sub->add_option("-o,--output", args->model,
+                  "Write the model file (checked against the trainer first; models/FORMAT.md)");
   sub->add_option("--report", args->report,
                   "Write report.html and report.json into this directory");
   sub->add_flag("--eval", args->eval,

@@ -123,6 +123,21 @@ puppet_status puppet_step(puppet_instance* instance, const puppet_user_frame* fr
 /* Back to the state right after init (a new visitor). */
 puppet_status puppet_reset(puppet_instance* instance);
 
+/* What the last step computed on the way, for tests and for the trainer's check of its own
+ * exports: pointers into the workspace, valid until the next step or reset. */
+typedef struct puppet_frame_trace {
+  const int32_t* user_channels_q28; /* the user's angle channels (angle q28, radians * 2^28) */
+  uint32_t user_channel_count;      /* 60: models/FORMAT.md, "user bones" */
+  const int32_t* regression_q28;    /* 3 per character joint (x, y, z): the regression's
+                                       rotation vector from rest, angle q28; 0 where none */
+  uint32_t joint_count;
+  uint32_t tracked_joints; /* bit u: Kinect v1 joint u tracked (after the mirror) */
+  int16_t class_index;     /* the class in force */
+  uint16_t reserved;
+} puppet_frame_trace;
+
+puppet_status puppet_trace(const puppet_instance* instance, puppet_frame_trace* trace);
+
 /* ---- what the instance knows about its model (for writers of BVH, glTF, OSC) ---- */
 
 typedef struct puppet_joint_info {

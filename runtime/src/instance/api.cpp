@@ -99,4 +99,19 @@ puppet_status puppet_instance_info(const puppet_instance* pointer, puppet_model_
   return PUPPET_OK;
 }
 
+puppet_status puppet_trace(const puppet_instance* pointer, puppet_frame_trace* trace) {
+  const puppet_instance* instance = instance_from(pointer);
+  if (!instance || !trace) return PUPPET_ERROR_NULL_ARGUMENT;
+  trace->user_channels_q28 = instance->user_channels;
+  trace->user_channel_count = puppet::rt::kUserChannelCount;
+  // RotVecQ28 is three int32 (x, y, z) with no padding: the array reads as 3 per joint.
+  static_assert(sizeof(puppet::rt::RotVecQ28) == 12, "three angles per joint");
+  trace->regression_q28 = &instance->regressed[0].x;
+  trace->joint_count = instance->model.joint_count;
+  trace->tracked_joints = instance->input.tracked;
+  trace->class_index = static_cast<int16_t>(instance->current.class_index);
+  trace->reserved = 0;
+  return PUPPET_OK;
+}
+
 }  // extern "C"

@@ -1,0 +1,67 @@
+#include "export/export_model.h"
+
+#include <cstdio>
+
+#include "core/files.h"
+#include "export/assemble_contents.h"
+#include "export/model_contents.h"
+#include "puppet/puppet.h"
+
+namespace puppet::trainer {
+namespace {
+
+std::string format(const char* pattern, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, value);
+  return text;
+}
+
+}  // namespace
+
+ExportResult build_model(const FitResult& fit, const formats::Project& project,
+                         const ExportOptions& options) {
+  ExportResult r;
+  const ModelContents contents = build_model_contents(fit, project);
+  r.notes = contents.notes;
+  r.bytes = assemble_contents(contents, &r.sections);
+  r.check = check_export(r.bytes, fit, project);  // it also proves the runtime opens the model
+  puppet_workspace_size(r.bytes.data(), r.bytes.size(), &r.workspace_bytes);
+  r.passed = r.check.worst_deg() <= options.tolerance_deg;
+  return r;
+}
+
+ExportResult export_model(const FitResult& fit, const formats::Project& project,
+                          const std::string& path, const ExportOptions& options) {
+  ExportResult r = build_model(fit, project, options);
+  if (!r.passed) {
+    const std::string why = "the runtime differs from the trainer by " +
+                            format("%.4f", r.check.worst_deg()) + " deg (tolerance " +
+                            format("%.4f", options.tolerance_deg) + " deg); " + path +
+                            " was not written";
+    throw ExportCheckFailed(why, std::move(r));
+  }
+  formats::write_file_atomic(path, r.bytes.view());
+  return r;
+}
+
+std::vector<std::string> describe_export(const ExportResult& r, double tolerance_deg) {
+  std::vector<std::string> lines;
+  lines.push_back("model: " + std::to_string(r.bytes.size()) + " bytes, workspace " +
+                  std::to_string(r.workspace_bytes) + " bytes");
+  std::string sections = "  sections:";
+  for (const SectionSize& s : r.sections)
+    sections += " " + s.name + " " + std::to_string(s.bytes) + ",";
+  sections.pop_back();
+  lines.push_back(sections);
+  for (const std::string& n : r.notes) lines.push_back("  " + n);
+  lines.push_back("check: the runtime on " + std::to_string(r.check.frames) + " training frames (" +
+                  std::to_string(r.check.sequences) + " sequences) against the double path");
+  for (const ChannelCheck& c : r.check.channels) {
+    lines.push_back("  " + c.name + ": worst " + format("%.6f", c.worst_deg) + " deg");
+  }
+  lines.push_back("  worst " + format("%.6f", r.check.worst_deg()) + " deg, tolerance " +
+                  format("%.4f", tolerance_deg) + " deg: " + (r.passed ? "passed" : "FAILED"));
+  return lines;
+}
+
+}  // namespace puppet::trainer

@@ -1,0 +1,60 @@
+// `puppet-train fit PROJECT.toml -o MODEL`'s last step: the fitted project quantised into a
+// model file (models/FORMAT.md), checked by running the runtime on every training frame
+// against the trainer's double-precision path (check_export.h), and written atomically only
+// when the check passes (docs/export.md).
+#pragma once
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "export/check_export.h"
+#include "export/model_bytes.h"
+#include "project/project.h"
+#include "training/fit_project.h"
+
+namespace puppet::trainer {
+
+// The tolerance of the check (docs/export.md): a channel whose runtime value differs from
+// the double path by more than this on any training frame fails the export.
+constexpr double kExportToleranceDeg = 0.1;
+
+struct ExportOptions {
+  double tolerance_deg = kExportToleranceDeg;
+};
+
+struct ExportResult {
+  ModelBytes bytes;
+  std::size_t workspace_bytes = 0;
+  std::vector<SectionSize> sections;
+  ExportCheck check;
+  std::vector<std::string> notes;  // the export's decisions (loops, blend limits)
+  bool passed = false;             // every channel within the tolerance
+};
+
+// Quantises and checks, in memory. Throws std::invalid_argument for a fit the format cannot
+// hold; a check beyond the tolerance is reported in `passed`, not thrown.
+ExportResult build_model(const FitResult& fit, const formats::Project& project,
+                         const ExportOptions& options = {});
+
+// Thrown by export_model when the check fails: nothing was written.
+class ExportCheckFailed : public std::runtime_error {
+ public:
+  ExportCheckFailed(const std::string& what, ExportResult result)
+      : std::runtime_error(what), result_(std::move(result)) {}
+  const ExportResult& result() const { return result_; }
+
+ private:
+  ExportResult result_;
+};
+
+// build_model, then the file (atomically) when the check passed; ExportCheckFailed (and no
+// file, not even a stale one's replacement) otherwise.
+ExportResult export_model(const FitResult& fit, const formats::Project& project,
+                          const std::string& path, const ExportOptions& options = {});
+
+// What a result says, as the lines `fit` prints: sizes, the check per channel.
+std::vector<std::string> describe_export(const ExportResult& result, double tolerance_deg);
+
+}  // namespace puppet::trainer
