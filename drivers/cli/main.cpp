@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   // Subcommands are added here, one line each (see command.h).
   cli::add_kinect(app, exit_code);
+  cli::add_check(app, exit_code);
+  cli::add_run(app, exit_code);
 
   try {
     app.parse(argc, argv);

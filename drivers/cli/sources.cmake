@@ -2,4 +2,9 @@
 target_sources(puppet-run PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/kinect_command.cpp
   ${CMAKE_CURRENT_LIST_DIR}/kinect_session.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/model_file.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/runtime_frames.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/motion_csv.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/check_command.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/run_command.cpp
 )

@@ -9,3 +9,6 @@ target_link_libraries(test_cli_convert PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_cli_realdata PRIVATE nlohmann_json::nlohmann_json)
 puppet_add_test(test_cli_fit SOURCES test_cli_fit.cpp cli_runner.cpp LIBS puppet_training_fixtures)
 add_dependencies(test_cli_fit puppet-train)
+# puppet-run on a model (check, and a recording to BVH / glTF / CSV) with the tiny model.
+puppet_add_test(test_cli_run SOURCES test_cli_run.cpp cli_runner.cpp LIBS puppet_formats puppet_tiny_model)
+add_dependencies(test_cli_run puppet-run)

@@ -2,7 +2,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <random>
@@ -11,33 +10,6 @@
 #include "puppet/puppet.h"
 
 namespace puppet::test {
-namespace {
-
-// An upright user facing the sensor 2 m away, arms a little out, swaying with `phase`.
-puppet_user_frame standing_user(double phase) {
-  static const int kPose[20][3] = {
-      {0, 0, 2000},      {0, 100, 2000},     {0, 400, 2000},     {0, 560, 2000},
-      {-170, 360, 2000}, {-230, 100, 2000},  {-260, -120, 2000}, {-270, -200, 2000},
-      {170, 360, 2000},  {230, 100, 2000},   {260, -120, 2000},  {270, -200, 2000},
-      {-90, -60, 2000},  {-100, -480, 2000}, {-100, -880, 2000}, {-100, -940, 1900},
-      {90, -60, 2000},   {100, -480, 2000},  {100, -880, 2000},  {100, -940, 1900}};
-  puppet_user_frame f{};
-  for (int j = 0; j < 20; ++j) {
-    for (int c = 0; c < 3; ++c) f.position_mm[j][c] = kPose[j][c];
-    f.tracking[j] = PUPPET_TRACKED;
-  }
-  // The left forearm and hand swing forward and up.
-  const int lift = static_cast<int>(250 * (1 + std::sin(phase)));
-  for (int j : {6, 7}) {
-    f.position_mm[j][1] += lift;
-    f.position_mm[j][2] -= lift;
-  }
-  f.user_present = 1;
-  return f;
-}
-
-}  // namespace
-
 void run_frames(const ModelBytes& model, int frames) {
   size_t bytes = 0;
   REQUIRE(puppet_workspace_size(model.data(), model.size(), &bytes) == PUPPET_OK);

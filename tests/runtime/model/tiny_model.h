@@ -14,6 +14,7 @@
 #include "jobs/synthesis_job.h"
 #include "jobs/user_angles_job.h"
 #include "model/model_format.h"
+#include "puppet/puppet.h"
 
 namespace puppet::test {
 
@@ -66,6 +67,10 @@ ModelBytes tiny_model();
 // The 19 user bone records of an upright canonical pose (r from simple directions, a and b
 // by docs/fit.md's basis rule).
 std::vector<rt::UserBoneRecord> canonical_user_bones();
+
+// An upright user facing the sensor 2 m away, arms a little out, the left forearm swinging
+// forward and up with `phase` (radians); every joint tracked, the user present.
+puppet_user_frame standing_user(double phase);
 
 // Recomputes the CRC of damaged bytes so the checks after the checksum see the damage.
 void reseal(ModelBytes& bytes);

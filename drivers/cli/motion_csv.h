@@ -1,0 +1,23 @@
+// The character's motion as CSV, one row per frame (docs/cli.md, "puppet-run MODEL
+// RECORDING"): frame, time_s, class, root_x_mm, root_y_mm, root_z_mm, then <joint>.w, .x,
+// .y, .z of every joint's local rotation (w x y z, Hamilton, as the model's skeleton orders
+// them). And the per-frame classes alone: frame,class. Both written atomically.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "model/motion.h"
+#include "model/skeleton.h"
+
+namespace puppet::drivers::cli {
+
+// class_names[c] names class c; a frame with class -1 writes an empty class.
+void write_motion_csv(const std::string& path, const formats::Skeleton& skeleton,
+                      const formats::Motion& motion, const std::vector<int>& classes,
+                      const std::vector<std::string>& class_names);
+
+void write_classes_csv(const std::string& path, const std::vector<int>& classes,
+                       const std::vector<std::string>& class_names);
+
+}  // namespace puppet::drivers::cli

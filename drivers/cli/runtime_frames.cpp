@@ -1,0 +1,77 @@
+#include "runtime_frames.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace puppet::drivers::cli {
+namespace {
+
+constexpr double kQ30 = 1073741824.0;
+
+bool to_mm(double v, std::int32_t* out) {
+  if (!std::isfinite(v) || std::fabs(v) > 2.0e9) return false;
+  *out = static_cast<std::int32_t>(std::lround(v));
+  return true;
+}
+
+}  // namespace
+
+puppet_user_frame to_runtime_frame(const formats::UserFrame& frame) {
+  if (frame.position_mm.size() != PUPPET_USER_JOINTS || frame.state.size() != PUPPET_USER_JOINTS) {
+    throw std::invalid_argument("the runtime takes Kinect v1 frames (20 joints)");
+  }
+  puppet_user_frame f{};
+  for (std::size_t j = 0; j < PUPPET_USER_JOINTS; ++j) {
+    const formats::Vec3& p = frame.position_mm[j];
+    const bool finite = to_mm(p.x, &f.position_mm[j][0]) && to_mm(p.y, &f.position_mm[j][1]) &&
+                        to_mm(p.z, &f.position_mm[j][2]);
+    f.tracking[j] =
+        static_cast<std::uint8_t>(finite ? static_cast<int>(frame.state[j]) : PUPPET_NOT_TRACKED);
+    if (f.tracking[j] != PUPPET_NOT_TRACKED) f.user_present = 1;
+  }
+  return f;
+}
+
+formats::Skeleton character_skeleton(const puppet_instance* instance, const std::string& name) {
+  puppet_model_info info;
+  puppet_instance_info(instance, &info);
+  formats::Skeleton s;
+  s.name = name;
+  for (std::uint32_t j = 0; j < info.character_joints; ++j) {
+    puppet_joint_info joint;
+    puppet_joint(instance, j, &joint);
+    formats::Joint out;
+    out.name = joint.name;
+    out.parent = joint.parent;
+    out.offset = {joint.rest_offset_mm_q8[0] / 256.0, joint.rest_offset_mm_q8[1] / 256.0,
+                  joint.rest_offset_mm_q8[2] / 256.0};
+    out.rest_rotation =
+        formats::normalized({joint.rest_rotation_q30[0] / kQ30, joint.rest_rotation_q30[1] / kQ30,
+                             joint.rest_rotation_q30[2] / kQ30, joint.rest_rotation_q30[3] / kQ30});
+    out.is_end_site = joint.end_site != 0;
+    s.joints.push_back(out);
+  }
+  return s;
+}
+
+MotionRecorder::MotionRecorder(const formats::Skeleton& skeleton, double fps)
+    : skeleton_(skeleton) {
+  motion_.name = "puppet";
+  motion_.fps = fps;
+  motion_.joint_count = skeleton.size();
+}
+
+void MotionRecorder::add(const puppet_character_pose& pose) {
+  for (std::size_t j = 0; j < skeleton_.size(); ++j) {
+    const std::int32_t* q = pose.rotations_q30 + 4 * j;
+    motion_.rotations.push_back(
+        formats::normalized({q[0] / kQ30, q[1] / kQ30, q[2] / kQ30, q[3] / kQ30}));
+    motion_.translations.push_back(j == 0 ? formats::Vec3{double(pose.root_translation_mm[0]),
+                                                          double(pose.root_translation_mm[1]),
+                                                          double(pose.root_translation_mm[2])}
+                                          : skeleton_.joints[j].offset);
+  }
+  classes_.push_back(pose.class_index);
+}
+
+}  // namespace puppet::drivers::cli

@@ -1,0 +1,119 @@
+// puppet-run on a model: `check` validates and summarises (or refuses with the runtime's
+// reason), and `puppet-run MODEL RECORDING --out OUT` writes the character's motion by the
+// output's extension, with --classes the class per frame. The model is the tiny model
+// (tests/runtime/model/tiny_model.h), the recording a synthetic Kinect v1 user.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "cli_runner.h"
+#include "core/files.h"
+#include "core/text.h"
+#include "inputs/inputs.h"
+#include "model/joint_sets.h"
+#include "test_paths.h"
+#include "tiny_model.h"
+
+using namespace puppet;
+using puppet::test::run_tool;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string write_model(const std::string& dir, const test::ModelBytes& bytes, const char* name) {
+  const std::string path = dir + "/" + name;
+  formats::write_file_atomic(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  return path;
+}
+
+// 30 frames at 15 fps of a user raising a forearm; frames 10-14 without anybody.
+std::string write_recording(const std::string& dir) {
+  formats::Recording r;
+  r.joints = formats::kinect_v1();
+  for (int f = 0; f < 30; ++f) {
+    const puppet_user_frame u = test::standing_user(0.2 * f);
+    formats::UserFrame frame;
+    frame.time_s = f / 15.0;
+    for (int j = 0; j < 20; ++j) {
+      frame.position_mm.push_back(
+          {double(u.position_mm[j][0]), double(u.position_mm[j][1]), double(u.position_mm[j][2])});
+      const bool away = f >= 10 && f < 15;
+      frame.state.push_back(away ? formats::TrackingState::NotTracked
+                                 : formats::TrackingState::Tracked);
+    }
+    r.frames.push_back(frame);
+  }
+  const std::string path = dir + "/user.rec";
+  formats::save_user_frames(path, r);
+  return path;
+}
+
+std::size_t line_count(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+}  // namespace
+
+TEST_CASE("puppet-run check: a valid model's summary, and refusals with the runtime's reason") {
+  const std::string dir = test::scratch_dir("cli_run_check");
+  const test::ModelBytes good = test::tiny_model();
+  const test::RunResult ok =
+      run_tool("puppet-run", {"check", write_model(dir, good, "tiny.puppet")});
+  INFO(ok.out << ok.err);
+  CHECK(ok.exit_code == 0);
+  CHECK_THAT(ok.out, Catch::Contains("valid puppet model 'tiny puppet', format 1.0") &&
+                         Catch::Contains("character: 5 joints (root Root); the user is mirrored") &&
+                         Catch::Contains("regression: 3 channels") &&
+                         Catch::Contains("classes: 2 (idle, wave); 1 clips"));
+
+  test::ModelBytes damaged = good;
+  damaged[good.size() / 2] ^= 0x40;
+  const test::RunResult bad =
+      run_tool("puppet-run", {"check", write_model(dir, damaged, "bad.puppet")});
+  CHECK(bad.exit_code == 1);
+  CHECK_THAT(bad.err, Catch::Contains("refused: the payload's CRC-32 does not match"));
+
+  test::ModelBytes future = good;
+  future[8] = 2;
+  const test::RunResult v2 =
+      run_tool("puppet-run", {"check", write_model(dir, future, "v2.puppet")});
+  CHECK(v2.exit_code == 1);
+  CHECK_THAT(v2.err,
+             Catch::Contains("the model is format 2.0; this runtime reads format 1.0 to 1.0"));
+}
+
+TEST_CASE("puppet-run MODEL RECORDING: the motion as CSV, BVH and glTF, the classes per frame") {
+  const std::string dir = test::scratch_dir("cli_run_motion");
+  const std::string model = write_model(dir, test::tiny_model(), "tiny.puppet");
+  const std::string user = write_recording(dir);
+  // 30 frames at 15 fps span 29 / 15 s: 59 frames at the model's 30 fps.
+  const test::RunResult csv = run_tool(
+      "puppet-run", {model, user, "--out", dir + "/motion.csv", "--classes", dir + "/classes.csv"});
+  INFO(csv.out << csv.err);
+  REQUIRE(csv.exit_code == 0);
+  CHECK_THAT(csv.out, Catch::Contains("30 recorded frames -> 59 frames at 30 fps"));
+  const std::string motion = formats::read_file(dir + "/motion.csv");
+  CHECK(line_count(motion) == 60);
+  CHECK(motion.rfind("frame,time_s,class,root_x_mm,root_y_mm,root_z_mm,Root.w,Root.x,", 0) == 0);
+  const std::string classes = formats::read_file(dir + "/classes.csv");
+  CHECK(line_count(classes) == 60);
+  CHECK(classes.rfind("frame,class\n0,idle\n1,idle\n", 0) == 0);
+
+  for (const char* out : {"motion.bvh", "motion.glb"}) {
+    const test::RunResult r = run_tool("puppet-run", {model, user, "--out", dir + "/" + out});
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    const formats::Character read = formats::load_character(dir + "/" + out);
+    REQUIRE(read.clips.size() == 1);
+    CHECK(read.skeleton.size() == 5);
+    CHECK(read.clips[0].frame_count() == 59);
+  }
+
+  const test::RunResult unknown =
+      run_tool("puppet-run", {model, user, "--out", dir + "/motion.txt"});
+  CHECK(unknown.exit_code != 0);
+  CHECK_THAT(unknown.err, Catch::Contains("unknown output format '.txt'"));
+  CHECK(!fs::exists(dir + "/motion.txt"));
+}
