@@ -124,8 +124,8 @@ TEST_CASE("fit_pairs: each character channel finds its driver among the decoys")
   CHECK(x.fit.heldout_rms_deg < 1.0);
   CHECK(x.fit.frames == 310);
   CHECK(x.p_u.size() == 310);
-  REQUIRE(x.candidates.size() == 2);
-  // The decoy explains almost nothing.
+  REQUIRE(x.candidates.size() == 3);  // swing_a, swing_b and the swing angle
+  // The decoys explain almost nothing.
   for (const auto& candidate : x.candidates) {
     if (candidate.user_channel != x.user_channel) {
       CHECK(candidate.heldout_rms_deg > 5 * x.fit.heldout_rms_deg);
