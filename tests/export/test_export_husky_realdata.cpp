@@ -37,24 +37,17 @@ const trainer::FitResult& husky_fit(formats::Project* project_out) {
 
 }  // namespace
 
-TEST_CASE("the Husky's model: written, opened by the runtime, within the tolerance") {
+TEST_CASE("the Husky's model: the runtime agrees with the trainer, the file is what was checked") {
   formats::Project project;
   const trainer::FitResult& fit = husky_fit(&project);
-  const std::string path = test::scratch_dir("export_husky_model") + "/husky.puppet";
   const trainer::ExportResult r = trainer::build_model(fit, project);
-  for (const std::string& line : trainer::describe_export(r, trainer::kExportToleranceDeg)) {
-    std::printf("%s\n", line.c_str());
-  }
-  REQUIRE(r.passed);
-  trainer::export_model(fit, project, path);
+  for (const std::string& line : trainer::describe_export(r)) std::printf("%s\n", line.c_str());
   REQUIRE(!r.check.channels.empty());
+  CHECK(r.check.frames > 10000);
   CHECK(r.check.worst_deg() <= trainer::kExportToleranceDeg);
-  CHECK(r.check.frames > 1000);
-
-  // The file is the bytes checked, and the runtime opens it.
-  const std::string file = formats::read_file(path);
-  REQUIRE(file.size() == r.bytes.size());
-  CHECK(file == std::string(r.bytes.view()));
+  REQUIRE(r.check.classes_checked);
+  CHECK(r.check.class_agreement() >= trainer::kExportMinClassAgreement);
+  CHECK(r.bytes.size() <= 32 * 1024);
   puppet_model_info info;
   REQUIRE(puppet_model_check(r.bytes.data(), r.bytes.size(), &info) == PUPPET_OK);
   CHECK(info.character_joints == fit.data.character.skeleton.size());
@@ -62,6 +55,16 @@ TEST_CASE("the Husky's model: written, opened by the runtime, within the toleran
   CHECK(info.channels == r.check.channels.size());
   CHECK(info.mirror == 1);
   CHECK(info.workspace_bytes == r.workspace_bytes);
+
+  // Written only when the check passed, and then exactly the bytes checked.
+  const std::string path = test::scratch_dir("export_husky_model") + "/husky.puppet";
+  if (r.passed) {
+    trainer::export_model(fit, project, path);
+    CHECK(formats::read_file(path) == std::string(r.bytes.view()));
+  } else {
+    CHECK_THROWS_AS(trainer::export_model(fit, project, path), trainer::ExportCheckFailed);
+    CHECK(!exists(path));
+  }
 }
 
 TEST_CASE("a check beyond the tolerance writes nothing, and keeps an older model") {

@@ -133,7 +133,13 @@ typedef struct puppet_frame_trace {
   uint32_t joint_count;
   uint32_t tracked_joints; /* bit u: Kinect v1 joint u tracked (after the mirror) */
   int16_t class_index;     /* the class in force */
-  uint16_t reserved;
+  uint8_t has_body;        /* the classifier's features describe a body */
+  uint8_t reserved;
+  int32_t winner; /* this frame's one-vs-one winner (class index), or -1 */
+  /* The SVM's pairwise decision values (Q16.16, in libsvm's pair order of its classes) of
+   * the last frame with a body; NULL without a classifier. */
+  const int32_t* decision_values_q16;
+  uint32_t decision_value_count;
 } puppet_frame_trace;
 
 puppet_status puppet_trace(const puppet_instance* instance, puppet_frame_trace* trace);

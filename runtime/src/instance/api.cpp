@@ -111,6 +111,12 @@ puppet_status puppet_trace(const puppet_instance* pointer, puppet_frame_trace* t
   trace->tracked_joints = instance->input.tracked;
   trace->class_index = static_cast<int16_t>(instance->current.class_index);
   trace->reserved = 0;
+  const puppet::rt::ClassifierHeader* classifier = instance->model.classifier.header;
+  trace->has_body = classifier && instance->feature_state->has_body;
+  trace->winner = instance->winner;
+  trace->decision_values_q16 = classifier ? instance->decision_values : nullptr;
+  trace->decision_value_count =
+      classifier ? static_cast<uint32_t>(puppet::rt::class_pairs(classifier->classes)) : 0;
   return PUPPET_OK;
 }
 

@@ -25,6 +25,16 @@ void place_arrays(puppet_instance* instance, uint8_t* workspace) {
   instance->current.rotations = reinterpret_cast<QuatQ30*>(workspace + w.current_pose);
   instance->fading.rotations = reinterpret_cast<QuatQ30*>(workspace + w.fading_pose);
   instance->output = reinterpret_cast<QuatQ30*>(workspace + w.output);
+  if (instance->model.classifier.header) {
+    instance->feature_state = reinterpret_cast<FeatureState*>(workspace + w.feature_state);
+    instance->history = reinterpret_cast<FeatureSample*>(workspace + w.history);
+    instance->features = reinterpret_cast<q24_t*>(workspace + w.features);
+    instance->decision_values = reinterpret_cast<int32_t*>(workspace + w.decision_values);
+    instance->scaled = reinterpret_cast<int32_t*>(workspace + w.scaled);
+    instance->svm_input = reinterpret_cast<int32_t*>(workspace + w.input);
+    instance->kernel = reinterpret_cast<int32_t*>(workspace + w.kernel);
+    instance->votes = reinterpret_cast<uint16_t*>(workspace + w.votes);
+  }
   find_driver_joints(instance->model, instance->driver_joints);
   instance->ease_step = ease_step(instance->model.settings->ease_frames);
 }
@@ -33,6 +43,16 @@ void reset_state(puppet_instance* instance) {
   const model::ModelView& m = instance->model;
   const uint32_t joints = m.joint_count;
   instance->input = UserInput{};
+  if (m.classifier.header) {
+    // All zeros is the feature job's "no body yet" (features_job.h).
+    memset(instance->feature_state, 0, sizeof(FeatureState));
+    memset(instance->history, 0, sizeof(FeatureSample) * m.features->samples);
+    memset(instance->features, 0, sizeof(q24_t) * kFeatureCount);
+    memset(instance->decision_values, 0,
+           sizeof(int32_t) * class_pairs(m.classifier.header->classes));
+    switch_reset_state(*m.switching, &instance->switch_state);
+  }
+  instance->winner = -1;
   memset(instance->user_channels, 0, sizeof instance->user_channels);
   memset(instance->regressed, 0, sizeof(RotVecQ28) * joints);
   memset(instance->trust, 0, sizeof(weight_q15_t) * joints);

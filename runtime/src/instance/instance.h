@@ -9,7 +9,10 @@
 #include "instance/clip_clock.h"
 #include "instance/user_input.h"
 #include "instance/workspace_layout.h"
+#include "jobs/classify_job.h"
+#include "jobs/features_job.h"
 #include "jobs/span.h"
+#include "jobs/switch_job.h"
 #include "jobs/synthesis_job.h"
 #include "jobs/user_angles_job.h"
 #include "model/model_view.h"
@@ -37,6 +40,17 @@ struct puppet_instance {
 
   // Per-frame state (reset_state sets it).
   puppet::rt::UserInput input;
+  // The classifier's (null without one): features of the frame as the user performs it.
+  puppet::rt::FeatureState* feature_state;
+  puppet::rt::FeatureSample* history;  // [samples]
+  puppet::rt::q24_t* features;         // [kFeatureCount]
+  int32_t* decision_values;            // [class pairs], the last frame with a body
+  int32_t* scaled;                     // scratch: [scaled_dims]
+  int32_t* svm_input;                  // scratch: [dims]
+  int32_t* kernel;                     // scratch: [support vectors]
+  uint16_t* votes;                     // scratch: [model classes]
+  puppet::rt::SwitchState switch_state;
+  int32_t winner;  // this frame's winning class, -1 without a body
   puppet::rt::angle_q28_t user_channels[puppet::rt::kUserChannelCount];
   puppet::rt::RotVecQ28* regressed;           // [joints]
   puppet::rt::weight_q15_t* trust;            // [joints]: how far the user drives it now

@@ -1,25 +1,35 @@
 // puppet_step: one frame through the jobs, in the order of the method (design.md):
 //
-//   1. the user frame: mirror, tracked joints, impossible values held    user_input.h
-//   2. the user's 60 angle channels                                       UserAnglesJob
-//   3. the regression channels, per character joint                      RegressionJob
-//   4. per joint, how far the user drives it (trust; eases in and out)    user_drive.h
-//   5. the class in force                                                 (see below)
-//   6. the class's pose: its clip at its phase, the regression on top     compose_pose.h
+//   1. the classifier's features of the frame as recorded                 FeatureJob
+//   2. the frame's class by one-vs-one vote (when there is a body)        ClassifyJob
+//   3. the class in force: N frames in a row, the rejection margin        SwitchJob
+//   4. the user frame for the angles: mirror, tracked joints, impossible
+//      values held                                                        user_input.h
+//   5. the user's 60 angle channels                                       UserAnglesJob
+//   6. the regression channels, per character joint                      RegressionJob
+//   7. per joint, how far the user drives it (trust; eases in and out)    user_drive.h
+//   8. the class's pose: its clip at its phase, the regression on top     compose_pose.h
 //      (ClipSampleJob, SynthesisJob); during a cross-fade the old
 //      class's pose too, faded into the new one                          BlendJob
-//   7. the blend limit: no output rotation turns more than max_step      StepLimitJob
+//   9. the blend limit: no output rotation turns more than max_step      StepLimitJob
 //
-// Step 5 has no classifier job yet: the class in force stays the model's start class (its
-// idle class), so the base pose is that class's (the rest pose for an idle class). The
-// switching, cross-fade and clip clocks below already run on whatever class it gives.
+// The classifier reads the frame as the user performs it: it was trained on anatomical
+// examples (a right-hand wave is a right-hand wave). The mirror (design.md, "Synthesis") is
+// about which side of the character each side of the user drives, so it applies to the
+// angles the regression reads (step 4 on).
+//
+// The classifier's scratch (workspace_layout.h) shares its bytes with the regression's and
+// the poses': steps 1-3 are done with it before step 6 writes there.
 #include "fixed/reciprocal.h"
 #include "instance/compose_pose.h"
 #include "instance/instance.h"
 #include "instance/user_drive.h"
 #include "jobs/blend_job.h"
+#include "jobs/classify_job.h"
+#include "jobs/features_job.h"
 #include "jobs/regression_job.h"
 #include "jobs/step_limit_job.h"
+#include "jobs/switch_job.h"
 #include "jobs/user_angles_job.h"
 
 namespace puppet::rt {
@@ -48,9 +58,46 @@ const ClipHeaderRecord* clip_of(const model::ModelView& m, int32_t class_index) 
   return c == model::kNoClip ? nullptr : m.clip(c).header;
 }
 
-// The class in force after this frame. No classifier job exists yet: it stays as it is.
-int32_t decide_class(const puppet_instance& p) {
-  return p.current.class_index;
+// Steps 1-3: the class in force after this frame (the start class without a classifier).
+int32_t decide_class(puppet_instance& p, const puppet_user_frame& frame) {
+  const model::ModelView& m = p.model;
+  if (!m.classifier.header) return p.current.class_index;
+  // The frame's positions as Vec3Mm (the same three int32 per joint); nobody there: no
+  // joint is tracked.
+  static_assert(sizeof(frame.position_mm) == sizeof(Vec3Mm) * kFeatureJoints, "positions");
+  const uint8_t nobody[kFeatureJoints] = {};
+  FeatureJob features;
+  features.params = m.features;
+  features.positions = {reinterpret_cast<const Vec3Mm*>(frame.position_mm), kFeatureJoints};
+  features.tracking = {frame.user_present ? frame.tracking : nobody, kFeatureJoints};
+  features.state = p.feature_state;
+  features.history = {p.history, m.features->samples};
+  features.features = {p.features, kFeatureCount};
+  features.Run();  // validated params, a state the job itself keeps
+
+  const ClassifierHeader& h = *m.classifier.header;
+  p.winner = -1;
+  if (p.feature_state->has_body) {
+    ClassifyJob classify;
+    classify.model = m.classifier;
+    classify.features = {p.features, kFeatureCount};
+    classify.scaled = {p.scaled, h.scaled_dims};
+    classify.input = {p.svm_input, h.dims};
+    classify.kernel = {p.kernel, h.support_vectors};
+    classify.votes = {p.votes, h.classes};
+    classify.decision_values = {p.decision_values, class_pairs(h.classes)};
+    classify.winner = &p.winner;
+    classify.Run();
+  }
+  SwitchJob rule;
+  rule.params = m.switching;
+  rule.state = &p.switch_state;
+  rule.has_body = p.feature_state->has_body != 0;
+  rule.winner = p.winner;
+  rule.decision_values = {p.decision_values, class_pairs(h.classes)};
+  rule.classes = m.classifier.classes;
+  rule.Run();
+  return p.switch_state.current;
 }
 
 // A new class starts its clip from the beginning; the old one fades out where it was.
@@ -117,13 +164,14 @@ extern "C" puppet_status puppet_step(puppet_instance* pointer, const puppet_user
   if (!p || !frame || !pose || !pose->rotations_q30) return PUPPET_ERROR_NULL_ARGUMENT;
   if (pose->joint_capacity < p->model.joint_count) return PUPPET_ERROR_BAD_ARGUMENT;
 
+  const int32_t next = decide_class(*p, *frame);
   read_user_frame(*frame, (p->model.settings->flags & model::kSettingsMirror) != 0, &p->input);
   read_angles(*p);
   regress(*p);
   const weight_q15_t drive =
       update_user_drive(p->model, p->driver_joints, p->input.tracked, p->input.present,
                         p->ease_step, p->trust, p->weights);
-  const int32_t next = decide_class(*p);
+
   if (next != p->current.class_index) switch_class(*p, next);
   compose(*p);
   limit(*p);

@@ -18,9 +18,9 @@ bool check_classes(Opening& o) {
   if (!o.require(kSectionClasses, n, &s) || !o.require(kSectionOwnedJoints, n, &owned)) {
     return false;
   }
-  const ClassRecord* classes = reinterpret_cast<const ClassRecord*>(s.data);
+  const ModelClass* classes = reinterpret_cast<const ModelClass*>(s.data);
   for (uint32_t k = 0; k < n; ++k) {
-    const ClassRecord& c = classes[k];
+    const ModelClass& c = classes[k];
     if (c.name >= o.view.strings.count) {
       o.refuse_in(kSectionClasses)
           .add("class ")

@@ -56,13 +56,14 @@ enum SectionId : uint32_t {
   kSectionStrings = 2,        // names (below)
   kSectionSkeleton = 3,       // SkeletonJoint per character joint
   kSectionRestRotations = 4,  // QuatQ30 per character joint
-  kSectionClasses = 5,        // ClassRecord per class
+  kSectionClasses = 5,        // ModelClass per class
   kSectionUserBones = 6,      // 19 UserBoneRecord (jobs/user_angles_job.h)
   kSectionRegression = 7,     // RegressionChannelRecord per fitted channel (jobs/regression_job.h)
   kSectionSynthesis = 8,      // SynthesisJointRecord per character joint (jobs/synthesis_job.h)
   kSectionOwnedJoints = 9,    // per class, (joints + 31) / 32 uint32 words of owned joints
   kSectionClipTable = 10,     // ClipEntry per clip
   kSectionClipData = 11,      // the clips (jobs/clip_sample_job.h), back to back
+  kSectionClassifier = 12,    // the classifier (jobs/features_job.h, classify_job.h, switch_job.h)
 };
 
 // kSectionSettings: one record.
@@ -107,13 +108,13 @@ static_assert(sizeof(SkeletonJoint) == 20, "skeleton joint layout");
 // kSectionClasses: one record per class, in the trainer's class order.
 constexpr uint16_t kClassIdle = 1u << 0;
 constexpr uint16_t kNoClip = 0xFFFF;
-struct ClassRecord {
+struct ModelClass {
   uint16_t name;      // string index
   uint16_t clip;      // clip index, or kNoClip (the rest pose is its base: idle, regression only)
   uint16_t flags;     // kClass* bits; the others 0
   uint16_t reserved;  // 0
 };
-static_assert(sizeof(ClassRecord) == 8, "class record layout");
+static_assert(sizeof(ModelClass) == 8, "class record layout");
 
 // kSectionClipTable: where each clip lies in kSectionClipData. Clips are back to back in
 // table order: clip 0 at offset 0, each next one where the previous ends.

@@ -7,9 +7,12 @@
 #include <stdint.h>
 
 #include "fixed/types.h"
+#include "jobs/classify_job.h"
 #include "jobs/clip_sample_job.h"
+#include "jobs/features_job.h"
 #include "jobs/regression_job.h"
 #include "jobs/span.h"
+#include "jobs/switch_job.h"
 #include "jobs/synthesis_job.h"
 #include "jobs/user_angles_job.h"
 #include "model/model_format.h"
@@ -39,7 +42,7 @@ struct ModelView {
   const SkeletonJoint* joints = nullptr;
   uint32_t joint_count = 0;
   Span<const QuatQ30> rest;  // joint_count
-  const ClassRecord* classes = nullptr;
+  const ModelClass* classes = nullptr;
   uint32_t class_count = 0;
   const uint32_t* owned = nullptr;  // class_count * owned_words, or nullptr: no joint owned
   uint32_t owned_words = 0;         // (joint_count + 31) / 32
@@ -49,6 +52,10 @@ struct ModelView {
   const UserBoneRecord* user_bones = nullptr;  // kUserBoneCount
   Span<const RegressionChannelRecord> regression;
   Span<const SynthesisJointRecord> synthesis;  // joint_count
+  // The classifier, when the model has classes (else all null).
+  const FeatureParams* features = nullptr;
+  const SwitchParams* switching = nullptr;
+  ClassifierModel classifier;
 
   // The string at `index` (NUL-terminated, inside the model); "" out of range.
   const char* string(uint32_t index) const;

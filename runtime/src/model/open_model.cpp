@@ -21,7 +21,7 @@ bool open_model(const void* bytes, size_t size, ModelView* view, Problem* proble
   const bool ok = check_header(o, size) && check_checksum(o) && check_section_table(o) &&
                   check_strings(o) && check_settings(o) && check_skeleton(o) && check_clips(o) &&
                   check_classes(o) && check_user_bones(o) && check_regression(o) &&
-                  check_synthesis(o);
+                  check_synthesis(o) && check_classifier(o);
   if (!ok) return false;
   problem->refuse(PUPPET_OK).add("ok");
   *view = o.view;

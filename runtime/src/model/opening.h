@@ -36,5 +36,6 @@ bool check_classes(Opening& o);   // classes, owned joints
 bool check_user_bones(Opening& o);
 bool check_regression(Opening& o);
 bool check_synthesis(Opening& o);
+bool check_classifier(Opening& o);  // needs the classes
 
 }  // namespace puppet::rt::model

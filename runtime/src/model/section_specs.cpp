@@ -14,13 +14,14 @@ constexpr SectionSpec kSpecs[] = {
     {kSectionStrings, "strings", 0, 0xFFFF},
     {kSectionSkeleton, "skeleton", sizeof(SkeletonJoint), 0xFFFF},
     {kSectionRestRotations, "rest rotations", sizeof(QuatQ30), 0xFFFF},
-    {kSectionClasses, "classes", sizeof(ClassRecord), 0xFFFE},
+    {kSectionClasses, "classes", sizeof(ModelClass), 0xFFFE},
     {kSectionUserBones, "user bones", sizeof(UserBoneRecord), kUserBoneCount},
     {kSectionRegression, "regression", sizeof(RegressionChannelRecord), 0xFFFF},
     {kSectionSynthesis, "synthesis", sizeof(SynthesisJointRecord), 0xFFFF},
     {kSectionOwnedJoints, "owned joints", 0, 0xFFFE},
     {kSectionClipTable, "clip table", sizeof(ClipEntry), 0xFFFE},
     {kSectionClipData, "clip data", 0, 0xFFFE},
+    {kSectionClassifier, "classifier", 0, 1},
 };
 
 }  // namespace

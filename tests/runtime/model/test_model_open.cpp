@@ -43,7 +43,7 @@ TEST_CASE("the tiny model opens and its summary says what it holds") {
   CHECK(info.clips == 1);
   CHECK(info.channels == 3);
   CHECK(info.mirror == 1);
-  CHECK(info.sections == 11);
+  CHECK(info.sections == 12);
   size_t workspace = 0;
   REQUIRE(puppet_workspace_size(bytes.data(), bytes.size(), &workspace) == PUPPET_OK);
   CHECK(workspace == info.workspace_bytes);
@@ -191,6 +191,22 @@ TEST_CASE("section contents: every index against the count it indexes") {
        },
        "section 11 (clip data): clip 0: 5 keys of 4 joints (the character has 5) do not make its "
        "272 bytes inside the section"},
+      {"a classifier class label past the classes",
+       [](test::ModelParts& p) { p.classifier[52 + 16 + 8 + 16] = 2; },
+       "section 12 (classifier): class label 2 of 2"},
+      {"a classifier class label twice",
+       [](test::ModelParts& p) { p.classifier[52 + 16 + 8 + 16 + 4] = 0; },
+       "section 12 (classifier): class label 0 twice"},
+      {"a switch that starts elsewhere", [](test::ModelParts& p) { p.classifier[20 + 6] = 1; },
+       "section 12 (classifier): the switch starts in class 1, the settings' idle class is 0"},
+      {"a support vector count its tables do not have",
+       [](test::ModelParts& p) { p.classifier[28 + 8] = 5; },
+       "section 12 (classifier): its header's counts make 156 bytes, the section has 144"},
+      {"no ring for the window", [](test::ModelParts& p) { p.classifier[2] = 0; },
+       "section 12 (classifier): the feature settings are out of their ranges"},
+      {"a gamma outside its mantissa's range",
+       [](test::ModelParts& p) { p.classifier[28 + 23] = 0x80; },
+       "section 12 (classifier): the header or a table is not as the classify job takes it"},
       {"a clip rate of 0",
        [](test::ModelParts& p) {
          reinterpret_cast<rt::ClipHeaderRecord*>(p.clip_data.data())->fps = 0;

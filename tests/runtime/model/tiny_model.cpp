@@ -6,7 +6,11 @@
 #include <new>
 #include <stdexcept>
 
+#include "jobs/classify_job.h"
+#include "jobs/features_job.h"
+#include "jobs/switch_job.h"
 #include "model/assemble_model.h"
+#include "model/classifier_layout.h"
 #include "model/crc32.h"
 
 namespace puppet::test {
@@ -143,6 +147,57 @@ void ModelParts::add_clip(std::uint16_t name, const std::vector<rt::ClipKeyRecor
   ++clip_count;
 }
 
+namespace {
+
+// Selection of 4 pose features (the forearms' and upper arms' y), 2 classes of 2 support
+// vectors each, RBF with gamma 0.5; the trainer's default feature settings; the switch
+// starts in class 0 (idle) and needs 3 frames and a margin of 0.1.
+std::vector<std::uint8_t> tiny_classifier() {
+  rt::FeatureParams features = {3, 10, 64, 15, 16384, 2000, 40};
+  rt::SwitchParams switching = {6554, 3, 0};
+  rt::ClassifierHeader h{};
+  h.input_dims = rt::kFeatureCount;
+  h.scaled_dims = 4;
+  h.dims = 4;
+  h.classes = 2;
+  h.support_vectors = 4;
+  h.kernel = static_cast<std::uint8_t>(rt::KernelKind::Rbf);
+  h.reduction = static_cast<std::uint8_t>(rt::ReductionKind::Selection);
+  h.factor_shift = 14;
+  h.sv_shift = 14;
+  h.coef_shift = 2;
+  h.gamma_shift = 31;
+  h.offset_shift = 16;
+  h.gamma_mantissa = 1u << 30;
+  const std::int32_t factors[4] = {1 << 14, 1 << 14, 1 << 14, 1 << 14};
+  const std::uint16_t selection[4] = {1, 4, 10, 13};
+  const std::int32_t offsets[4] = {0, 0, 0, 0};
+  const rt::ClassRecord classes[2] = {{0, 2}, {1, 2}};
+  // Arms down (y = -1) for idle, the left forearm up for wave; Q14.
+  const std::int16_t vectors[16] = {-16384, -16384, -16384, -16384, -16000, -16384, -15000, -16384,
+                                    -16384, 8192,   -16384, -16384, -12000, 6000,   -16384, -16384};
+  const std::int16_t coefficients[4] = {4, 4, -4, -4};
+  const std::int32_t rho[1] = {0};
+  const model::ClassifierLayout l = model::classifier_layout(h);
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(l.total), 0);
+  const auto put = [&](std::uint64_t at, const void* data, std::size_t bytes) {
+    std::memcpy(out.data() + at, data, bytes);
+  };
+  put(l.features, &features, sizeof features);
+  put(l.switching, &switching, sizeof switching);
+  put(l.header, &h, sizeof h);
+  put(l.factors, factors, sizeof factors);
+  put(l.selection, selection, sizeof selection);
+  put(l.offsets, offsets, sizeof offsets);
+  put(l.classes, classes, sizeof classes);
+  put(l.support_vectors, vectors, sizeof vectors);
+  put(l.coefficients, coefficients, sizeof coefficients);
+  put(l.rho, rho, sizeof rho);
+  return out;
+}
+
+}  // namespace
+
 ModelParts tiny_model_parts() {
   ModelParts p;
   p.strings = {"tiny puppet", "Root", "Neck", "Ear.L", "Ear.R", "Tail", "idle", "wave", "Wave"};
@@ -207,6 +262,7 @@ ModelParts tiny_model_parts() {
       record(3, 2, rt::RegressionForm::Affine, rt::user_bone_first_channel(9) + 1, -0.8, 0.1, 0, 0),
       record(1, 1, rt::RegressionForm::Centred, 2, 0.5, 0.4, 0, 0.1)};
   p.synthesis = {{0, 0, 0}, {16384, 0, 0}, {32768, 0, 0}, {24576, 0, 0}, {32768, 0, 0}};
+  p.classifier = tiny_classifier();
   return p;
 }
 
@@ -231,6 +287,10 @@ ModelBytes ModelParts::assemble() const {
     sections.push_back(section(model::kSectionClipTable, clip_table));
     sections.push_back({model::kSectionClipData, clip_data.data(),
                         static_cast<std::uint32_t>(clip_data.size()), clip_count});
+  }
+  if (!classifier.empty()) {
+    sections.push_back({model::kSectionClassifier, classifier.data(),
+                        static_cast<std::uint32_t>(classifier.size()), 1});
   }
   const auto n = static_cast<std::uint32_t>(sections.size());
   ModelBytes out(model::assembled_size(sections.data(), n));

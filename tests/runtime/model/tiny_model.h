@@ -1,7 +1,7 @@
 // A small, complete, valid model made without the trainer (runtime-only builds have none):
 // five character joints, two classes (idle, and "wave" with a looping clip that owns the
-// tail), three regression channels of different forms and the 19 user bones of a simple
-// upright pose. Tests change its parts and assemble again (with a valid checksum) to reach
+// tail), three regression channels of different forms, the 19 user bones of a simple
+// upright pose, and a small RBF classifier (4 selected features, 4 support vectors). Tests change its parts and assemble again (with a valid checksum) to reach
 // one check at a time, or damage the assembled bytes.
 #pragma once
 
@@ -45,7 +45,7 @@ struct ModelParts {
   model::ModelSettings settings{};
   std::vector<model::SkeletonJoint> joints;
   std::vector<rt::QuatQ30> rest;
-  std::vector<model::ClassRecord> classes;
+  std::vector<model::ModelClass> classes;
   std::vector<std::uint32_t> owned;  // classes x (joints + 31) / 32 words
   std::vector<model::ClipEntry> clip_table;
   std::vector<std::uint8_t> clip_data;
@@ -53,6 +53,7 @@ struct ModelParts {
   std::vector<rt::UserBoneRecord> user_bones;
   std::vector<rt::RegressionChannelRecord> regression;
   std::vector<rt::SynthesisJointRecord> synthesis;
+  std::vector<std::uint8_t> classifier;  // the whole section (models/FORMAT.md, section 12)
 
   // Appends a clip of `keys` (frames x joints, frame-major) and root translations.
   void add_clip(std::uint16_t name, const std::vector<rt::ClipKeyRecord>& keys,

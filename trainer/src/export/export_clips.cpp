@@ -191,7 +191,7 @@ void add_clips(const FitResult& fit, const formats::Project& project, ModelConte
   for (std::size_t k = 0; k < fit.class_names.size(); ++k) {
     const formats::ProjectClass* cls = project.find_class(fit.class_names[k]);
     if (!cls) throw std::logic_error("class " + fit.class_names[k] + " is not in the project");
-    rt::model::ClassRecord record{};
+    rt::model::ModelClass record{};
     record.name = out.strings.add(fit.class_names[k]);
     record.clip = rt::model::kNoClip;
     record.flags = static_cast<int>(k) == fit.idle_class ? rt::model::kClassIdle : 0;

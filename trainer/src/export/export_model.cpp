@@ -26,7 +26,9 @@ ExportResult build_model(const FitResult& fit, const formats::Project& project,
   r.bytes = assemble_contents(contents, &r.sections);
   r.check = check_export(r.bytes, fit, project);  // it also proves the runtime opens the model
   puppet_workspace_size(r.bytes.data(), r.bytes.size(), &r.workspace_bytes);
-  r.passed = r.check.worst_deg() <= options.tolerance_deg;
+  r.options = options;
+  r.passed = r.check.worst_deg() <= options.tolerance_deg &&
+             r.check.class_agreement() >= options.min_class_agreement;
   return r;
 }
 
@@ -34,17 +36,18 @@ ExportResult export_model(const FitResult& fit, const formats::Project& project,
                           const std::string& path, const ExportOptions& options) {
   ExportResult r = build_model(fit, project, options);
   if (!r.passed) {
-    const std::string why = "the runtime differs from the trainer by " +
-                            format("%.4f", r.check.worst_deg()) + " deg (tolerance " +
-                            format("%.4f", options.tolerance_deg) + " deg); " + path +
-                            " was not written";
+    const std::string why =
+        "the runtime differs from the trainer by " + format("%.4f", r.check.worst_deg()) +
+        " deg (tolerance " + format("%.4f", options.tolerance_deg) + " deg), classes agree on " +
+        format("%.4f", r.check.class_agreement()) + " of the frames (at least " +
+        format("%.4f", options.min_class_agreement) + "); " + path + " was not written";
     throw ExportCheckFailed(why, std::move(r));
   }
   formats::write_file_atomic(path, r.bytes.view());
   return r;
 }
 
-std::vector<std::string> describe_export(const ExportResult& r, double tolerance_deg) {
+std::vector<std::string> describe_export(const ExportResult& r) {
   std::vector<std::string> lines;
   lines.push_back("model: " + std::to_string(r.bytes.size()) + " bytes, workspace " +
                   std::to_string(r.workspace_bytes) + " bytes");
@@ -59,8 +62,18 @@ std::vector<std::string> describe_export(const ExportResult& r, double tolerance
   for (const ChannelCheck& c : r.check.channels) {
     lines.push_back("  " + c.name + ": worst " + format("%.6f", c.worst_deg) + " deg");
   }
-  lines.push_back("  worst " + format("%.6f", r.check.worst_deg()) + " deg, tolerance " +
-                  format("%.4f", tolerance_deg) + " deg: " + (r.passed ? "passed" : "FAILED"));
+  lines.push_back("  worst " + format("%.6f", r.check.worst_deg()) + " deg (tolerance " +
+                  format("%.4f", r.options.tolerance_deg) + " deg)");
+  if (r.check.classes_checked) {
+    lines.push_back("  classes: the same class in force on " + std::to_string(r.check.class_agree) +
+                    " of " + std::to_string(r.check.class_frames) + " frames (" +
+                    format("%.4f", r.check.class_agreement()) + ", at least " +
+                    format("%.4f", r.options.min_class_agreement) + "); the same winner on " +
+                    std::to_string(r.check.winner_agree) + " of " +
+                    std::to_string(r.check.winner_frames) + " frames with a body (" +
+                    format("%.4f", r.check.winner_agreement()) + ")");
+  }
+  lines.push_back(std::string("check ") + (r.passed ? "passed" : "FAILED"));
   return lines;
 }
 

@@ -19,9 +19,13 @@ namespace puppet::trainer {
 // The tolerance of the check (docs/export.md): a channel whose runtime value differs from
 // the double path by more than this on any training frame fails the export.
 constexpr double kExportToleranceDeg = 0.1;
+// ... and the share of the training frames on which the runtime's class in force must be the
+// trainer's.
+constexpr double kExportMinClassAgreement = 0.995;
 
 struct ExportOptions {
   double tolerance_deg = kExportToleranceDeg;
+  double min_class_agreement = kExportMinClassAgreement;
 };
 
 struct ExportResult {
@@ -30,7 +34,8 @@ struct ExportResult {
   std::vector<SectionSize> sections;
   ExportCheck check;
   std::vector<std::string> notes;  // the export's decisions (loops, blend limits)
-  bool passed = false;             // every channel within the tolerance
+  bool passed = false;    // every channel within the tolerance, the classes agreeing enough
+  ExportOptions options;  // what it was checked against
 };
 
 // Quantises and checks, in memory. Throws std::invalid_argument for a fit the format cannot
@@ -54,7 +59,7 @@ class ExportCheckFailed : public std::runtime_error {
 ExportResult export_model(const FitResult& fit, const formats::Project& project,
                           const std::string& path, const ExportOptions& options = {});
 
-// What a result says, as the lines `fit` prints: sizes, the check per channel.
-std::vector<std::string> describe_export(const ExportResult& result, double tolerance_deg);
+// What a result says, as the lines `fit` prints: sizes, the check per channel, the classes.
+std::vector<std::string> describe_export(const ExportResult& result);
 
 }  // namespace puppet::trainer

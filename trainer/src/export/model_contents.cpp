@@ -47,6 +47,7 @@ ModelContents build_model_contents(const FitResult& fit, const formats::Project&
   add_character(fit, project, out);
   add_clips(fit, project, out);
   add_regression(fit, out);
+  add_classifier(fit, out);
   return out;
 }
 

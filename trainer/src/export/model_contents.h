@@ -35,17 +35,18 @@ struct ModelContents {
   rt::model::ModelSettings settings{};
   std::vector<rt::model::SkeletonJoint> joints;
   std::vector<rt::QuatQ30> rest;
-  std::vector<rt::model::ClassRecord> classes;
+  std::vector<rt::model::ModelClass> classes;
   std::vector<std::uint32_t> owned;  // classes x (joints + 31) / 32
   std::vector<rt::model::ClipEntry> clip_table;
   std::vector<std::uint8_t> clip_data;
   std::vector<rt::UserBoneRecord> user_bones;
   std::vector<rt::RegressionChannelRecord> regression;
   std::vector<rt::SynthesisJointRecord> synthesis;
+  std::vector<std::uint8_t> classifier;  // the whole section (empty: no classes)
   std::vector<std::string> notes;  // what the export decided (clip loops, keys dropped, limits)
 };
 
-// Every section but the classifier's. Throws std::invalid_argument for what the format
+// Every section. Throws std::invalid_argument for what the format
 // cannot hold (a joint count above 65535, a parameter beyond Q24's range, ...).
 ModelContents build_model_contents(const FitResult& fit, const formats::Project& project);
 
@@ -53,6 +54,7 @@ ModelContents build_model_contents(const FitResult& fit, const formats::Project&
 void add_character(const FitResult& fit, const formats::Project& project, ModelContents& out);
 void add_clips(const FitResult& fit, const formats::Project& project, ModelContents& out);
 void add_regression(const FitResult& fit, ModelContents& out);
+void add_classifier(const FitResult& fit, ModelContents& out);
 
 // The trainer's user channel as the runtime's (the same numbering; checked in range).
 std::uint16_t runtime_user_channel(int trainer_channel);

@@ -8,6 +8,7 @@ target_sources(puppet_trainer PRIVATE
   src/export/export_character.cpp
   src/export/export_clips.cpp
   src/export/export_regression.cpp
+  src/export/export_classifier.cpp
   src/export/assemble_contents.cpp
   src/export/check_export.cpp
   src/export/export_model.cpp
