@@ -35,24 +35,27 @@ TrainedClassifier train(const formats::ClassifierBudget& b) {
 
 TEST_CASE("cost: the model section's bytes, term by term") {
   // PCA from 138 features to 16 dimensions, 200 support vectors, 9 classes.
-  const std::size_t pca = 16                       // header
-                          + 4 * 138                // scaling: two int16 per computed feature
-                          + 2 * 16 * 138 + 2 * 16  // projection matrix and offset
+  const std::size_t pca = 24 + 20 + 8              // header, feature params, switching rule
+                          + 4 * 138                // scaling: an int32 factor per feature
+                          + 2 * 16 * 138 + 4 * 16  // projection matrix and offsets
                           + 4 * 9                  // class table
                           + 2 * 200 * 16           // support vectors
                           + 2 * 200 * 8            // coefficients, k - 1 per vector
-                          + 4 * 36                 // rho, one per class pair
-                          + 8;                     // gamma and the switching rule
+                          + 4 * 36;                // rho, one per class pair
   CHECK(model_section_bytes(ReductionKind::Pca, 138, 16, 200, 9) == pca);
   // Selection of 16: only those are computed and scaled, plus their indices.
-  const std::size_t sel = 16 + 4 * 16 + 2 * 16 + 4 * 9 + 2 * 200 * 16 + 2 * 200 * 8 + 4 * 36 + 8;
+  const std::size_t sel =
+      52 + 4 * 16 + 2 * 16 + 4 * 16 + 4 * 9 + 2 * 200 * 16 + 2 * 200 * 8 + 4 * 36;
   CHECK(model_section_bytes(ReductionKind::Selection, 138, 16, 200, 9) == sel);
+  // int16 tables are padded to 4 bytes: 3 dimensions of 7 vectors of 2 classes.
+  CHECK(model_section_bytes(ReductionKind::Selection, 138, 3, 7, 2) ==
+        52 + 4 * 3 + 8 + 4 * 3 + 4 * 2 + 44 + 16 + 4);
   const ClassifierCost c = classifier_cost(ReductionKind::Pca, 138, 16, 200, 9);
   CHECK(c.bytes == pca);
   CHECK(c.vector_dims() == 3200);
   CHECK(c.multiply_adds == 200 * 16 + 200 * 8 + 16 * 138);
   // kernel values, scaled features, SVM input, decision values, votes
-  CHECK(c.workspace_bytes == 4 * 200 + 2 * 138 + 2 * 16 + 4 * 36 + 2 * 9);
+  CHECK(c.workspace_bytes == 4 * 200 + 4 * 138 + 4 * 16 + 4 * 36 + 2 * 9);
 }
 
 TEST_CASE("cost: the most support vectors a budget holds") {
@@ -63,7 +66,7 @@ TEST_CASE("cost: the most support vectors a budget holds") {
     CHECK(model_section_bytes(ReductionKind::Pca, 138, 16, n + 1, 9) > limit);
   }
   CHECK(max_support_vectors(budget(Kind::VectorDims, 1000), ReductionKind::Pca, 138, 16, 9) == 62);
-  // 4 KB cannot even hold the projection of 16 dimensions (5204 bytes without any vector).
+  // 4 KB cannot even hold the projection of 16 dimensions (5264 bytes without any vector).
   CHECK(max_support_vectors(budget(Kind::Bytes, 4096), ReductionKind::Pca, 138, 16, 9) == 0);
   CHECK(max_support_vectors(budget(Kind::Bytes, 4096), ReductionKind::Pca, 138, 6, 9) > 0);
   CHECK(within_budget(classifier_cost(ReductionKind::Pca, 138, 16, 62, 9),

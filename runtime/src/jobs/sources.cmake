@@ -8,4 +8,11 @@ target_sources(puppet_runtime PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/synthesis_job.cpp
   ${CMAKE_CURRENT_LIST_DIR}/blend_job.cpp
   ${CMAKE_CURRENT_LIST_DIR}/step_limit_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/features_body.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/features_window.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/features_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/classify_input.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/classify_kernel.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/classify_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/switch_job.cpp
 )

@@ -26,3 +26,20 @@ if(NOT PUPPET_RUNTIME_ONLY)
     LIBS puppet_runtime puppet_formats REALDATA)
 endif()
 puppet_jobs_test(test_runtime_jobs_golden SOURCES test_golden.cpp LIBS puppet_runtime)
+# The classifier's jobs (features, SVM decision, switching rule) against the trainer's double
+# code and its quantiser; one support library for their runners and the classify fixtures.
+if(NOT PUPPET_RUNTIME_ONLY)
+  add_library(puppet_classifier_job_tests STATIC test_classifier_support.cpp
+    ${PROJECT_SOURCE_DIR}/tests/trainer/classify_fixtures.cpp
+    ${PROJECT_SOURCE_DIR}/tests/trainer/classify_realdata.cpp)
+  target_include_directories(puppet_classifier_job_tests PUBLIC ${PROJECT_SOURCE_DIR}/runtime/src
+    ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/trainer)
+  target_link_libraries(puppet_classifier_job_tests PUBLIC puppet_runtime puppet_trainer
+    puppet_test_main PRIVATE puppet_desktop_options)
+  foreach(part features classify switch)
+    puppet_jobs_test(test_runtime_jobs_classifier_${part} SOURCES test_classifier_${part}.cpp
+      LIBS puppet_classifier_job_tests)
+  endforeach()
+  puppet_jobs_test(test_runtime_jobs_classifier_realdata SOURCES test_classifier_realdata.cpp
+    LIBS puppet_classifier_job_tests REALDATA)
+endif()

@@ -1,23 +1,25 @@
-// The classifier's cost: the size of its model section as the runtime will store it, and
-// the work per frame. docs/classifier.md "Cost" gives the layout; in short, values are
-// int16 (Q-format numbers, q15 where they lie in [-1, 1]) unless said otherwise:
+// The classifier's cost: the size of its model section as the runtime stores it, and the
+// work per frame. The records and tables are those of runtime/src/jobs (features_job.h,
+// classify_job.h, switch_job.h; quantise_classifier.h fills them); docs/classifier.md "Cost"
+// gives the layout. With k classes, n support vectors, s scaled features (input_dims for PCA
+// and none, dims for selection), int16 tables padded to a multiple of 4 bytes (pad4):
 //
-//   header                                     16 bytes (counts, kinds, Q shifts)
-//   scaling         2 int16 per scaled feature 4 * s    s = dims (selection) or input_dims
-//   reduction       selection: uint16 indices  2 * dims
-//                   pca: matrix and offset     2 * dims * input_dims + 2 * dims
+//   header, feature params, switching rule     24 + 20 + 8 bytes
+//   scale factors   int32 per scaled feature   4 * s
+//   reduction       selection: uint16 indices  pad4(2 * dims)
+//                   pca: int16 matrix          pad4(2 * dims * input_dims)
+//   offsets         int32 per dimension        4 * dims (svm-scale's offsets folded in)
 //   class table     label and nSV, uint16 each 4 * k
-//   support vectors                            2 * n * dims
-//   coefficients    (k - 1) per support vector 2 * n * (k - 1)
+//   support vectors int16                      pad4(2 * n * dims)
+//   coefficients    int16, (k - 1) per vector  pad4(2 * n * (k - 1))
 //   rho             int32 per class pair       4 * k (k - 1) / 2
-//   gamma, switching rule                      8
 //
-// with k classes and n support vectors. Per frame the kernel costs n * dims multiply-adds
-// and n exponentials, the coefficients n * (k - 1), the reduction dims * input_dims (pca).
+// Per frame the kernel costs n * dims multiply-adds and n exponentials, the coefficients
+// n * (k - 1), the reduction dims * input_dims (pca).
 //
 // The runtime's workspace for the decision (besides the features' own state, features.h):
-//   kernel values (int32)  4 * n,  scaled features 2 * s,  SVM input 2 * dims,
-//   decision values (int32) 4 * k (k - 1) / 2,  votes 2 * k.
+//   kernel values 4 * n, scaled features 4 * s, SVM input 4 * dims (int32 each),
+//   decision values (int32) 4 * k (k - 1) / 2, votes (uint16) 2 * k.
 #pragma once
 
 #include <cstddef>

@@ -19,4 +19,9 @@ target_sources(puppet_trainer PRIVATE
   src/classify/nearest_neighbour.cpp
   src/classify/evaluation.cpp
   src/classify/evaluation_text.cpp
+  src/classify/quantise_classifier.cpp
 )
+# The quantiser fills the runtime jobs' records (runtime/src/jobs/*.h), private to the
+# runtime's tree: only its own source (and whoever includes its header) needs that path.
+set_source_files_properties(src/classify/quantise_classifier.cpp PROPERTIES
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/runtime/src)

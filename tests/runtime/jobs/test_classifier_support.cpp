@@ -1,0 +1,136 @@
+#include "test_classifier_support.h"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+namespace puppet::test {
+
+std::vector<formats::UserFrame> rounded_frames(const std::vector<formats::UserFrame>& frames) {
+  std::vector<formats::UserFrame> out = frames;
+  for (formats::UserFrame& f : out) {
+    for (formats::Vec3& p : f.position_mm) {
+      p = {std::nearbyint(p.x), std::nearbyint(p.y), std::nearbyint(p.z)};
+    }
+  }
+  return out;
+}
+
+FeatureRunner::FeatureRunner(const trainer::FeatureSettings& settings)
+    : params_(trainer::quantise_feature_settings(settings)),
+      history_(params_.samples),
+      features_(rt::kFeatureCount, 0) {}
+
+const std::vector<rt::q24_t>& FeatureRunner::step(const formats::UserFrame& frame) {
+  REQUIRE(frame.position_mm.size() == rt::kFeatureJoints);
+  rt::Vec3Mm positions[rt::kFeatureJoints];
+  std::uint8_t tracking[rt::kFeatureJoints];
+  for (std::size_t j = 0; j < rt::kFeatureJoints; ++j) {
+    const formats::Vec3& p = frame.position_mm[j];
+    positions[j] = {static_cast<rt::mm_t>(p.x), static_cast<rt::mm_t>(p.y),
+                    static_cast<rt::mm_t>(p.z)};
+    tracking[j] = static_cast<std::uint8_t>(frame.state[j]);
+  }
+  rt::FeatureJob job;
+  job.params = &params_;
+  job.positions = {positions, rt::kFeatureJoints};
+  job.tracking = {tracking, rt::kFeatureJoints};
+  job.state = &state_;
+  job.history = {history_.data(), history_.size()};
+  job.features = {features_.data(), features_.size()};
+  REQUIRE(job.Run());
+  return features_;
+}
+
+std::size_t FeatureRunner::state_bytes() const {
+  return sizeof(state_) + history_.size() * sizeof(rt::FeatureSample);
+}
+
+const char* feature_block_name(int block) {
+  static const char* const names[kFeatureBlocks] = {"pose",   "mean",        "motion",
+                                                    "spread", "root_motion", "root_spread"};
+  return names[block];
+}
+
+int feature_block(std::size_t feature) {
+  const std::size_t pose_values = rt::kFeaturePoseValues;
+  if (feature < 4 * pose_values) return static_cast<int>(feature / pose_values);
+  return feature < 4 * pose_values + 3 ? 4 : 5;
+}
+
+void FeatureErrors::merge(const FeatureErrors& other) {
+  for (int b = 0; b < kFeatureBlocks; ++b) worst[b] = std::max(worst[b], other.worst[b]);
+  worst_scaled = std::max(worst_scaled, other.worst_scaled);
+  frames += other.frames;
+  body_frames += other.body_frames;
+  state_mismatches += other.state_mismatches;
+}
+
+FeatureErrors compare_features(const std::vector<formats::UserFrame>& frames,
+                               const trainer::FeatureSettings& settings,
+                               const std::vector<double>* ranges) {
+  trainer::FeatureExtractor reference(settings);
+  FeatureRunner runtime(settings);
+  FeatureErrors e;
+  for (const formats::UserFrame& frame : frames) {
+    const std::vector<double>& expected = reference.step(frame);
+    const std::vector<rt::q24_t>& got = runtime.step(frame);
+    ++e.frames;
+    const rt::FeatureState& s = runtime.state();
+    if ((s.accepted != 0) != reference.accepted() || (s.has_body != 0) != reference.has_body() ||
+        s.body_frames != reference.body_frames()) {
+      ++e.state_mismatches;
+    }
+    if (!reference.has_body()) continue;
+    ++e.body_frames;
+    for (std::size_t i = 0; i < rt::kFeatureCount; ++i) {
+      const double d = std::fabs(from_q24(got[i]) - expected[i]);
+      double& w = e.worst[feature_block(i)];
+      w = std::max(w, d);
+      if (ranges != nullptr && (*ranges)[i] > 0)
+        e.worst_scaled = std::max(e.worst_scaled, 2 * d / (*ranges)[i]);
+    }
+  }
+  return e;
+}
+
+double from_q24(rt::q24_t v) {
+  return std::ldexp(static_cast<double>(v), -rt::kFeatureFracBits);
+}
+
+rt::q24_t to_q24(double x) {
+  const double r = std::nearbyint(std::ldexp(x, rt::kFeatureFracBits));
+  return static_cast<rt::q24_t>(std::clamp(r, -2147483648.0, 2147483647.0));
+}
+
+std::vector<rt::q24_t> to_q24(const std::vector<double>& features) {
+  std::vector<rt::q24_t> out;
+  out.reserve(features.size());
+  for (double x : features) out.push_back(to_q24(x));
+  return out;
+}
+
+ClassifyRunner::ClassifyRunner(const trainer::QuantisedClassifier& model)
+    : model_(model),
+      scaled_(model.header.scaled_dims),
+      input_(model.header.dims),
+      kernel_(model.header.support_vectors),
+      decisions_(rt::class_pairs(model.header.classes)),
+      votes_(model.header.classes) {}
+
+FixedDecision ClassifyRunner::run(const std::vector<rt::q24_t>& features) {
+  rt::ClassifyJob job;
+  job.model = model_.view();
+  job.features = {features.data(), features.size()};
+  job.scaled = {scaled_.data(), scaled_.size()};
+  job.input = {input_.data(), input_.size()};
+  job.kernel = {kernel_.data(), kernel_.size()};
+  job.votes = {votes_.data(), votes_.size()};
+  job.decision_values = {decisions_.data(), decisions_.size()};
+  std::int32_t winner = -1;
+  job.winner = &winner;
+  REQUIRE(job.Run());
+  return {winner, decisions_};
+}
+
+}  // namespace puppet::test

@@ -1,0 +1,88 @@
+// The classifier's runtime jobs (features_job.h, classify_job.h, switch_job.h) driven from
+// the trainer's types, for the tests that compare them with the trainer's double code: one
+// owner per job of the state and scratch the runtime leaves to its caller.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "classify/classifier.h"
+#include "classify/quantise_classifier.h"
+#include "jobs/classify_job.h"
+#include "jobs/features_job.h"
+#include "jobs/switch_job.h"
+#include "model/recording.h"
+
+namespace puppet::test {
+
+// The frames with every coordinate rounded to whole mm: the runtime's input
+// (puppet_user_frame is int32 mm), given to the reference too so both see the same frames.
+std::vector<formats::UserFrame> rounded_frames(const std::vector<formats::UserFrame>& frames);
+
+class FeatureRunner {
+ public:
+  explicit FeatureRunner(const trainer::FeatureSettings& settings = {});
+  // One frame (whole mm, as rounded_frames gives): FeatureJob::Run, which must succeed.
+  const std::vector<rt::q24_t>& step(const formats::UserFrame& frame);
+  const rt::FeatureState& state() const { return state_; }
+  const std::vector<rt::q24_t>& features() const { return features_; }
+  std::size_t state_bytes() const;  // FeatureState plus the ring
+
+ private:
+  rt::FeatureParams params_;
+  rt::FeatureState state_{};
+  std::vector<rt::FeatureSample> history_;
+  std::vector<rt::q24_t> features_;
+};
+
+// Bounds on the job's features against the reference (docs/runtime/classifier-jobs.md,
+// "Features"): a ring sample rounds a direction to Q14 (2^-15 = 3.05e-5); the mean and the
+// motion carry one such rounding, the spread two (the samples' and the mean's); the pose
+// carries only the heading's and the unit vector's errors; the root terms are relative
+// errors near 1e-6 of values of a few body sizes.
+constexpr double kPoseBound = 2e-6;
+constexpr double kSampleBound = 3.1e-5;
+constexpr double kSpreadBound = 6.2e-5;
+constexpr double kRootBound = 2e-5;
+
+// The worst difference between the job's features and the trainer's FeatureExtractor on the
+// same frames, per block of the feature layout (features_job.h), and the frames where the two
+// disagree on taking the frame, on the body or on its frame count (there should be none).
+constexpr int kFeatureBlocks = 6;
+const char* feature_block_name(int block);
+int feature_block(std::size_t feature);
+struct FeatureErrors {
+  double worst[kFeatureBlocks] = {};
+  double worst_scaled = 0;  // the largest difference over the feature's training range / 2
+  std::size_t frames = 0;
+  std::size_t body_frames = 0;
+  std::size_t state_mismatches = 0;
+  void merge(const FeatureErrors& other);
+};
+// `ranges` (optional): the width of each feature's training range, for worst_scaled.
+FeatureErrors compare_features(const std::vector<formats::UserFrame>& frames,
+                               const trainer::FeatureSettings& settings = {},
+                               const std::vector<double>* ranges = nullptr);
+
+double from_q24(rt::q24_t v);
+// round(x * 2^24), saturated: a double feature as the classify job takes it.
+rt::q24_t to_q24(double x);
+std::vector<rt::q24_t> to_q24(const std::vector<double>& features);
+
+struct FixedDecision {
+  int winner = -1;
+  std::vector<std::int32_t> decision_values;  // Q16.16, the model's pair order
+};
+
+class ClassifyRunner {
+ public:
+  explicit ClassifyRunner(const trainer::QuantisedClassifier& model);
+  FixedDecision run(const std::vector<rt::q24_t>& features);
+
+ private:
+  const trainer::QuantisedClassifier& model_;
+  std::vector<std::int32_t> scaled_, input_, kernel_, decisions_;
+  std::vector<std::uint16_t> votes_;
+};
+
+}  // namespace puppet::test
