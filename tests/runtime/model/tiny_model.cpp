@@ -327,6 +327,17 @@ puppet_user_frame standing_user(double phase) {
   return f;
 }
 
+const std::uint8_t* section_bytes(const ModelBytes& bytes, std::uint32_t id) {
+  model::FileHeader header;
+  std::memcpy(&header, bytes.data(), sizeof header);
+  for (std::uint32_t i = 0; i < header.section_count; ++i) {
+    model::SectionEntry e;
+    std::memcpy(&e, bytes.data() + sizeof header + i * sizeof e, sizeof e);
+    if (e.id == id) return bytes.data() + e.offset;
+  }
+  return nullptr;
+}
+
 void reseal(ModelBytes& bytes) {
   if (bytes.size() < sizeof(model::FileHeader)) return;
   model::FileHeader header;

@@ -73,6 +73,9 @@ std::vector<rt::UserBoneRecord> canonical_user_bones();
 // forward and up with `phase` (radians); every joint tracked, the user present.
 puppet_user_frame standing_user(double phase);
 
+// The content of section `id` in assembled (valid) model bytes; nullptr when absent.
+const std::uint8_t* section_bytes(const ModelBytes& bytes, std::uint32_t id);
+
 // Recomputes the CRC of damaged bytes so the checks after the checksum see the damage.
 void reseal(ModelBytes& bytes);
 

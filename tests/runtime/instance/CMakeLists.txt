@@ -1,0 +1,13 @@
+# An instance over frames (runtime/src/instance/): the API's contract, tracking loss and the
+# blend limit, the class over time, and golden output bits. On the tiny model, so they build
+# in runtime-only configurations too, with the runtime's sources under the sanitizers of the
+# build (tests/runtime/model/CMakeLists.txt makes puppet_tiny_model).
+add_library(puppet_instance_harness STATIC instance_harness.cpp)
+target_link_libraries(puppet_instance_harness PUBLIC puppet_tiny_model)
+if(NOT PUPPET_RUNTIME_ONLY)
+  target_link_libraries(puppet_instance_harness PRIVATE puppet_desktop_options)
+endif()
+foreach(part api tracking classes golden)
+  puppet_add_test(test_runtime_instance_${part} SOURCES test_instance_${part}.cpp
+                  LIBS puppet_instance_harness)
+endforeach()
