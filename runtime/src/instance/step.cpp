@@ -135,15 +135,39 @@ void compose(puppet_instance& p) {
   blend.Run();
 }
 
+bool same(const QuatQ30& a, const QuatQ30& b) {
+  return a.w == b.w && a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+// Step 9 on the joints whose target moved: a joint already at its target is left as it is,
+// which is what the job gives it (no turn to go: out = target), so the limit runs only on the
+// runs of joints that changed (most of a character holds still in most frames).
 void limit(puppet_instance& p) {
+  const uint32_t joints = p.model.joint_count;
   StepLimitJob step;
-  step.previous = {p.output, p.model.joint_count};
-  step.target = {p.current.rotations, p.model.joint_count};
   step.max_step = p.model.settings->max_step_q28;
-  step.rotations = {p.output, p.model.joint_count};
+  step.max_step_mm = p.model.settings->max_step_mm;
+  for (uint32_t j = 0; j < joints;) {
+    if (same(p.output[j], p.current.rotations[j])) {
+      ++j;
+      continue;
+    }
+    uint32_t end = j + 1;
+    while (end < joints && !same(p.output[end], p.current.rotations[end])) ++end;
+    step.previous = {p.output + j, end - j};
+    step.target = {p.current.rotations + j, end - j};
+    step.rotations = {p.output + j, end - j};
+    step.previous_translations = {};
+    step.target_translations = {};
+    step.translations = {};
+    step.Run();
+    j = end;
+  }
+  step.previous = {};
+  step.target = {};
+  step.rotations = {};
   step.previous_translations = {&p.output_root_mm, 1};
   step.target_translations = {&p.current.root_mm, 1};
-  step.max_step_mm = p.model.settings->max_step_mm;
   step.translations = {&p.output_root_mm, 1};
   step.Run();
 }
