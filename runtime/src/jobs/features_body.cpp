@@ -60,6 +60,8 @@ constexpr int kSizeBones[8][2] = {{kShoulderLeft, kElbowLeft},   {kElbowLeft, kW
                                   {kHipLeft, kKneeLeft},         {kKneeLeft, kAnkleLeft},
                                   {kHipRight, kKneeRight},       {kKneeRight, kAnkleRight}};
 
+constexpr int64_t kQ14 = int64_t{1} << 14;  // the lateral vector's scale (mm * 2^14)
+
 // Size updates are checked against the estimate once it has this many frames (reference).
 constexpr uint16_t kSizeCheckedAfter = 8;
 
@@ -125,22 +127,22 @@ void update_size(const FeatureParams& params, const BodyFrame& frame, FeatureSta
 }
 
 void update_heading(const FeatureParams& params, const BodyFrame& frame, FeatureState& state) {
-  // (ShoulderRight - ShoulderLeft) + (HipRight - HipLeft), mm * 2^12.
+  // (ShoulderRight - ShoulderLeft) + (HipRight - HipLeft), below 2^16 mm: in mm * 2^14.
   const Vec3Mm* p = frame.position;
   const int64_t target[2] = {
-      (int64_t{p[kShoulderRight].x} - p[kShoulderLeft].x + p[kHipRight].x - p[kHipLeft].x) * 4096,
-      (int64_t{p[kShoulderRight].z} - p[kShoulderLeft].z + p[kHipRight].z - p[kHipLeft].z) * 4096};
+      (int64_t{p[kShoulderRight].x} - p[kShoulderLeft].x + p[kHipRight].x - p[kHipLeft].x) * kQ14,
+      (int64_t{p[kShoulderRight].z} - p[kShoulderLeft].z + p[kHipRight].z - p[kHipLeft].z) * kQ14};
   for (int a = 0; a < 2; ++a) {
-    const int64_t l = state.lateral_q12[a];
+    const int64_t l = state.lateral_q14[a];
     const int64_t next = state.has_body
                              ? l + shift_right_round((target[a] - l) * params.heading_rate_q16, 16)
                              : target[a];
-    state.lateral_q12[a] = static_cast<int32_t>(next);
+    state.lateral_q14[a] = static_cast<int32_t>(next);
   }
-  const int64_t lx = state.lateral_q12[0], lz = state.lateral_q12[1];
+  const int64_t lx = state.lateral_q14[0], lz = state.lateral_q14[1];
   // A body seen edge-on (|L| < 1 mm) has no usable lateral line: the last heading stays.
-  if (lx * lx + lz * lz < (int64_t{1} << 24)) return;
-  const int32_t lateral[3] = {state.lateral_q12[0], 0, state.lateral_q12[1]};
+  if (lx * lx + lz * lz < kQ14 * kQ14) return;
+  const int32_t lateral[3] = {state.lateral_q14[0], 0, state.lateral_q14[1]};
   q30_t unit[3];
   normalize_components(lateral, 3, unit);
   state.heading[0] = unit[0];

@@ -88,7 +88,7 @@ static_assert(sizeof(FeatureSample) == 72, "the ring's size is part of the works
 struct FeatureState {
   q30_t pose[kFeaturePoseValues];  // current bone directions, unit, body frame
   int32_t root2[3];                // HipLeft + HipRight of the last accepted frame, mm
-  int32_t lateral_q12[2];          // smoothed lateral vector (x, z), mm * 2^12
+  int32_t lateral_q14[2];          // smoothed lateral vector (x, z), mm * 2^14
   q30_t heading[2];                // (hx, hz): unit lateral direction in the camera's x-z plane
   uint32_t size_q16;               // body size, mm * 2^16
   uint32_t body_frames;            // frames taken since the body began (1 on its first)

@@ -18,15 +18,16 @@ uint64_t magnitude64(int64_t v) {
   return v < 0 ? 0u - u : u;
 }
 
-// A length in mm * 2^13 (|v| < 2^31) in body sizes, q24_t: v / s with the reciprocal of the
+// A length in mm * 2^15 (|v| < 2^31) in body sizes, q24_t: v / s with the reciprocal of the
 // size in Q32 (1 / s_mm = inverse / 2^32), rounded once and saturated.
 q24_t in_body_sizes(int64_t v, uint32_t inverse_size_q32) {
   const uint64_t m = magnitude64(v) * inverse_size_q32;  // below 2^63
-  const uint64_t q = (m >> 21) + ((m >> 20) & 1u);
+  const uint64_t q = (m >> 23) + ((m >> 22) & 1u);
   return signed_saturated(q, v < 0);
 }
 
-// A camera-space root step (half millimetres, |.| < 2^31 / 2^14) in the body frame, mm * 2^13.
+// A camera-space vector in half millimetres (|.| < 2^16 n, n < 2^9) in the body frame, in
+// mm * 2^15 (half millimetres * 2^14): one rounding of each turned component.
 void turned_step(const FeatureState& state, const int32_t* v, int64_t* out) {
   turn_to_body_q14(state, v[0], v[2], &out[0], &out[2]);
   out[1] = int64_t{v[1]} * (int64_t{1} << 14);

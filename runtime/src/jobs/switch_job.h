@@ -56,8 +56,8 @@ struct SwitchJob {
   Span<const int32_t> decision_values;
   Span<const ClassRecord> classes;
 
-  // True when the pointers are set and, for a frame with a winner, the decision values
-  // number class_pairs(classes.size).
+  // True when the pointers are set and, for a frame with a winner, the class table is not
+  // empty and the decision values number class_pairs(classes.size).
   bool Validate() const;
   // Validates, then steps the rule; the class in force is state->current.
   bool Run() const;

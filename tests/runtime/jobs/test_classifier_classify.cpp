@@ -115,8 +115,11 @@ TEST_CASE("classify: every record value is the trainer's within half a step") {
   REQUIRE(h.dims == 12);
   REQUIRE(h.input_dims == rt::kFeatureCount);
   CHECK(q.limited_factors == 0);
+  // A value that rounds to 2^15 is stored as 32767 (classify_job.h): one step.
   auto within_half_step = [](double stored, double value, int shift) {
-    return std::fabs(stored - value) <= std::ldexp(0.5, -shift) * (1 + 1e-12);
+    const double error = std::fabs(stored - value);
+    const bool clamped = std::fabs(std::ldexp(stored, shift)) == 32767;
+    return error <= std::ldexp(clamped ? 1.0 : 0.5, -shift) * (1 + 1e-12);
   };
   for (Eigen::Index i = 0; i < c.reduction.matrix.rows(); ++i) {
     for (Eigen::Index j = 0; j < c.reduction.matrix.cols(); ++j) {

@@ -21,9 +21,10 @@ void check_bounds(const test::FeatureErrors& e, const char* what) {
   std::printf("[measured] %s: %zu frames (%zu with a body), worst", what, e.frames, e.body_frames);
   for (int b = 0; b < test::kFeatureBlocks; ++b)
     std::printf(" %s %.3g", test::feature_block_name(b), e.worst[b]);
-  std::printf("\n");
+  std::printf("; pose times the lateral line %.3g mm\n", e.worst_pose_lateral);
   CHECK(e.state_mismatches == 0);
   CHECK(e.worst[0] <= test::kPoseBound);
+  CHECK(e.worst_pose_lateral <= test::kPoseLateralBound);
   CHECK(e.worst[1] <= test::kSampleBound);
   CHECK(e.worst[2] <= test::kSampleBound);
   CHECK(e.worst[3] <= test::kSpreadBound);

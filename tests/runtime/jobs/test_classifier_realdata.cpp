@@ -5,6 +5,7 @@
 // the idle class, and the 50 UTKinect segments), with a classifier trained on it under the
 // default budget. The figures printed are those of docs/runtime/classifier-jobs.md.
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -110,6 +111,29 @@ void compare_sequence(const Project& p, const trainer::LabelledSequence& seq, Co
   }
 }
 
+// The runtime's three jobs alone over every frame: time per frame on this machine.
+double runtime_seconds_per_frame(const Project& p, std::size_t* frames) {
+  std::vector<std::vector<formats::UserFrame>> inputs;
+  for (const trainer::LabelledSequence& seq : p.set.sequences)
+    inputs.push_back(test::rounded_frames(seq.frames));
+  *frames = 0;
+  int checksum = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (const std::vector<formats::UserFrame>& frames_of : inputs) {
+    test::FeatureRunner features(p.classifier.feature_settings);
+    test::ClassifyRunner classify(p.model);
+    for (const formats::UserFrame& f : frames_of) {
+      const std::vector<rt::q24_t>& q = features.step(f);
+      if (features.state().has_body) checksum += classify.run(q).winner;
+      ++*frames;
+    }
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(checksum > 0);
+  return seconds / static_cast<double>(*frames);
+}
+
 }  // namespace
 
 TEST_CASE("real data: features of every MSR Action3D and UTKinect frame") {
@@ -126,10 +150,14 @@ TEST_CASE("real data: features of every MSR Action3D and UTKinect frame") {
               all.body_frames);
   for (int b = 0; b < test::kFeatureBlocks; ++b)
     std::printf(" %s %.3g", test::feature_block_name(b), all.worst[b]);
-  std::printf("; in svm-scale units (2 / training range) %.3g\n", all.worst_scaled);
+  std::printf(
+      "; pose times the lateral line %.3g mm; in svm-scale units (2 / training range) "
+      "%.3g\n",
+      all.worst_pose_lateral, all.worst_scaled);
   CHECK(all.frames > 12000);
   CHECK(all.state_mismatches == 0);
   CHECK(all.worst[0] <= test::kPoseBound);
+  CHECK(all.worst_pose_lateral <= test::kPoseLateralBound);
   CHECK(all.worst[1] <= test::kSampleBound);
   CHECK(all.worst[2] <= test::kSampleBound);
   CHECK(all.worst[3] <= test::kSpreadBound);
@@ -161,6 +189,12 @@ TEST_CASE("real data: the runtime's class agrees with predict on the training fr
       "[measured] class in force (switching 3 frames, margin 0.1): %.5f of %zu frames "
       "the same as ClassSwitch on the double decisions\n",
       double(c.switched_same) / double(c.switched), c.switched);
+  std::size_t timed = 0;
+  const double per_frame = runtime_seconds_per_frame(p, &timed);
+  std::printf(
+      "[measured] features + classify: %.1f us per frame over %zu frames (this build "
+      "and machine, the test's runners included)\n",
+      per_frame * 1e6, timed);
   CHECK(c.frames > 12000);
   CHECK(p.model.section_bytes() == clf.cost.bytes);
   CHECK(p.model.section_bytes() <= trainer::default_classifier_budget().limit);

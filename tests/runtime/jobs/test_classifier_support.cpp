@@ -61,6 +61,7 @@ int feature_block(std::size_t feature) {
 void FeatureErrors::merge(const FeatureErrors& other) {
   for (int b = 0; b < kFeatureBlocks; ++b) worst[b] = std::max(worst[b], other.worst[b]);
   worst_scaled = std::max(worst_scaled, other.worst_scaled);
+  worst_pose_lateral = std::max(worst_pose_lateral, other.worst_pose_lateral);
   frames += other.frames;
   body_frames += other.body_frames;
   state_mismatches += other.state_mismatches;
@@ -83,8 +84,11 @@ FeatureErrors compare_features(const std::vector<formats::UserFrame>& frames,
     }
     if (!reference.has_body()) continue;
     ++e.body_frames;
+    const double lateral_mm = std::ldexp(std::hypot(s.lateral_q14[0], s.lateral_q14[1]), -14);
     for (std::size_t i = 0; i < rt::kFeatureCount; ++i) {
       const double d = std::fabs(from_q24(got[i]) - expected[i]);
+      if (i < rt::kFeaturePoseValues)
+        e.worst_pose_lateral = std::max(e.worst_pose_lateral, d * lateral_mm);
       double& w = e.worst[feature_block(i)];
       w = std::max(w, d);
       if (ranges != nullptr && (*ranges)[i] > 0)

@@ -36,13 +36,19 @@ class FeatureRunner {
 };
 
 // Bounds on the job's features against the reference (docs/runtime/classifier-jobs.md,
-// "Features"): a ring sample rounds a direction to Q14 (2^-15 = 3.05e-5); the mean and the
-// motion carry one such rounding, the spread two (the samples' and the mean's); the pose
-// carries only the heading's and the unit vector's errors; the root terms are relative
-// errors near 1e-6 of values of a few body sizes.
-constexpr double kPoseBound = 2e-6;
-constexpr double kSampleBound = 3.1e-5;
-constexpr double kSpreadBound = 6.2e-5;
+// "Features"). The pose carries the heading's error and the unit vector's (1e-9): each
+// component of the lateral EMA in mm * 2^14 stays within 2^-13 mm of the reference's (half a
+// step of rounding per frame, over the rate 1/4), which turns a lateral line L mm long by up
+// to sqrt(2) 2^-13 / L: kPoseLateralBound bounds the pose error times L; kPoseBound holds
+// for L >= 35 mm (the shortest in the real recordings is 26 mm, and measured 2.2e-6). A ring
+// sample rounds a direction to Q14 (2^-15 = 3.05e-5): the mean and the motion are off by one
+// such rounding plus the pose's error twice (in the sample and in the current pose), the
+// spread by two roundings (the samples' and the mean's) plus the same. The root terms are
+// the heading's error times a few body sizes.
+constexpr double kPoseLateralBound = 1.75e-4;  // mm: sqrt(2) 2^-13 and the unit vector's part
+constexpr double kPoseBound = 5e-6;
+constexpr double kSampleBound = 3.0518e-5 + 2 * kPoseBound;
+constexpr double kSpreadBound = 2 * 3.0518e-5 + 2 * kPoseBound;
 constexpr double kRootBound = 2e-5;
 
 // The worst difference between the job's features and the trainer's FeatureExtractor on the
@@ -53,7 +59,8 @@ const char* feature_block_name(int block);
 int feature_block(std::size_t feature);
 struct FeatureErrors {
   double worst[kFeatureBlocks] = {};
-  double worst_scaled = 0;  // the largest difference over the feature's training range / 2
+  double worst_scaled = 0;        // the largest difference over the feature's training range / 2
+  double worst_pose_lateral = 0;  // pose difference times the lateral line's length, mm
   std::size_t frames = 0;
   std::size_t body_frames = 0;
   std::size_t state_mismatches = 0;
