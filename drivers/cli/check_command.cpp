@@ -1,6 +1,7 @@
 // `puppet-run check MODEL`: validates a model as the runtime does (every check of
 // models/FORMAT.md, "Validation") and prints its summary, or the runtime's reason to refuse
 // it (exit code 1).
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -34,6 +35,11 @@ int run_check(const std::string& path) {
   if (puppet_joint(p, 0, &root) == PUPPET_OK) std::printf(" (root %s)", root.name);
   std::printf("; the user is %s\n", info.mirror ? "mirrored" : "not mirrored");
   std::printf("  regression: %u channels\n", info.channels);
+  std::printf(
+      "  synthesis: cross-fade %u frames, ease %u frames, blend limit %.4f deg and %d mm "
+      "per frame\n",
+      info.crossfade_frames, info.ease_frames,
+      std::ldexp(info.max_step_q28, -28) * 180 / 3.14159265358979323846, info.max_step_mm);
   std::printf("  classes: %u", info.classes);
   for (std::uint32_t k = 0; k < info.classes; ++k) {
     std::printf("%s%s", k ? ", " : " (", puppet_class_name(p, k));

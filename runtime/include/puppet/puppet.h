@@ -63,8 +63,12 @@ typedef struct puppet_model_info {
   uint16_t character_joints;
   uint16_t classes; /* motion classes (0: regression only) */
   uint16_t clips;
-  uint16_t channels; /* regression channels */
-  uint16_t mirror;   /* 1: the character is the user's mirror image */
+  uint16_t channels;         /* regression channels */
+  uint16_t mirror;           /* 1: the character is the user's mirror image */
+  uint16_t crossfade_frames; /* frames of a cross-fade when the class changes */
+  uint16_t ease_frames;      /* frames over which the user's drive fades out or in */
+  int32_t max_step_q28;      /* the blend limit: radians * 2^28 an output turns per frame */
+  int32_t max_step_mm;       /* ... and millimetres the root moves per frame */
   /* NUL-terminated: "ok", or what is wrong and where ("section 3 (skeleton): joint 7's
    * parent 9 is not lower than 7"). */
   char message[PUPPET_MESSAGE_BYTES];

@@ -1,7 +1,7 @@
 // Which user joints a character joint's regression reads: the joints of its channels'
 // bones (each bone's two ends and the bones above it up to the trunk) and the five joints of
 // the torso frame, as docs/fit.md defines `user_channel_joints` for the trainer. A joint is
-// driven by the user only while all of them are tracked (user_drive.h).
+// driven by the user only while all of them can be trusted (user_drive.h).
 #pragma once
 
 #include <stdint.h>

@@ -57,7 +57,7 @@ void reset_state(puppet_instance* instance) {
   memset(instance->regressed, 0, sizeof(RotVecQ28) * joints);
   memset(instance->trust, 0, sizeof(weight_q15_t) * joints);
   // No trust yet: every weight is 0 and the first pose is the start class's base pose.
-  update_user_drive(m, instance->driver_joints, 0, false, instance->ease_step, instance->trust,
+  update_user_drive(m, instance->driver_joints, 0, 0, false, instance->ease_step, instance->trust,
                     instance->weights);
   const int32_t start = m.settings->idle_class == model::kNoClass ? -1 : m.settings->idle_class;
   instance->current.class_index = start;

@@ -33,6 +33,10 @@ void fill_model_info(const model::ModelView& m, puppet_model_info* info) {
   info->clips = static_cast<uint16_t>(m.clip_count);
   info->channels = static_cast<uint16_t>(m.regression.size);
   info->mirror = (m.settings->flags & model::kSettingsMirror) != 0;
+  info->crossfade_frames = m.settings->crossfade_frames;
+  info->ease_frames = m.settings->ease_frames;
+  info->max_step_q28 = m.settings->max_step_q28;
+  info->max_step_mm = m.settings->max_step_mm;
   model::Problem ok;
   ok.add("ok");
   copy_message(ok, info);

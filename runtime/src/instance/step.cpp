@@ -193,8 +193,8 @@ extern "C" puppet_status puppet_step(puppet_instance* pointer, const puppet_user
   read_angles(*p);
   regress(*p);
   const weight_q15_t drive =
-      update_user_drive(p->model, p->driver_joints, p->input.tracked, p->input.present,
-                        p->ease_step, p->trust, p->weights);
+      update_user_drive(p->model, p->driver_joints, p->input.tracked, p->input.seen,
+                        p->input.present, p->ease_step, p->trust, p->weights);
 
   if (next != p->current.class_index) switch_class(*p, next);
   compose(*p);

@@ -3,6 +3,12 @@
 #include "fixed/reciprocal.h"
 
 namespace puppet::rt {
+namespace {
+
+// HipCenter, Spine, ShoulderCenter (Kinect v1 joints 0, 1, 2).
+constexpr uint32_t kTrunkJoints = 0x7;
+
+}  // namespace
 
 weight_q15_t ease_step(uint32_t ease_frames) {
   if (ease_frames <= 1) return kWeightOne;
@@ -11,11 +17,13 @@ weight_q15_t ease_step(uint32_t ease_frames) {
 }
 
 weight_q15_t update_user_drive(const model::ModelView& model, const uint32_t* driver_joints,
-                               uint32_t tracked, bool present, weight_q15_t step,
+                               uint32_t tracked, uint32_t seen, bool present, weight_q15_t step,
                                weight_q15_t* trust, SynthesisJointRecord* weights) {
   weight_q15_t largest = 0;
   for (uint32_t j = 0; j < model.joint_count; ++j) {
-    const bool driven = present && driver_joints[j] != 0 && (driver_joints[j] & ~tracked) == 0;
+    const uint32_t reads = driver_joints[j];
+    const bool driven = present && reads != 0 && (reads & ~kTrunkJoints & ~tracked) == 0 &&
+                        (reads & kTrunkJoints & ~seen) == 0;
     uint32_t t = trust[j];
     t = driven ? (t + step > kWeightOne ? kWeightOne : t + step) : (t > step ? t - step : 0);
     trust[j] = static_cast<weight_q15_t>(t);

@@ -23,6 +23,7 @@ uint8_t mirrored_joint(uint32_t joint) {
 void read_user_frame(const puppet_user_frame& frame, bool mirror, UserInput* input) {
   input->present = frame.user_present != 0;
   input->tracked = 0;
+  input->seen = 0;
   for (uint32_t j = 0; j < kUserJointCount; ++j) {
     const int32_t* p = frame.position_mm[j];
     const uint8_t state = frame.tracking[j];
@@ -32,6 +33,7 @@ void read_user_frame(const puppet_user_frame& frame, bool mirror, UserInput* inp
     const uint32_t to = mirror ? kMirror[j] : j;
     // Within +-20 m, so the negation cannot overflow.
     input->positions[to] = {mirror ? -p[0] : p[0], p[1], p[2]};
+    input->seen |= 1u << to;
     if (state == PUPPET_TRACKED) input->tracked |= 1u << to;
   }
 }

@@ -19,6 +19,7 @@ constexpr mm_t kPlausibleCoordinateMm = 20000;
 struct UserInput {
   Vec3Mm positions[kUserJointCount];  // camera space, mirrored when the model says so
   uint32_t tracked = 0;  // bit j: joint j is tracked (not inferred) and plausible this frame
+  uint32_t seen = 0;     // bit j: joint j is tracked or inferred, and plausible
   bool present = false;  // the frame says a user is there
 };
 

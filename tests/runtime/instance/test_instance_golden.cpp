@@ -17,7 +17,7 @@ namespace {
 
 // Recorded with this test. A deliberate change of the runtime's arithmetic (a job, the
 // orchestration, the tiny model) changes it: the test prints the new value to record here.
-constexpr std::uint64_t kGolden = 0x5ce755a82ed6eac5ull;
+constexpr std::uint64_t kGolden = 0x653acb68f65cd334ull;
 
 puppet_user_frame noisy_frame(int f, std::mt19937_64& words) {
   puppet_user_frame u = test::standing_user(0.15 * f);
