@@ -61,12 +61,12 @@ void write_model(const FitResult& result, const formats::Project& project,
                  const std::string& path) {
   try {
     const ExportResult r = export_model(result, project, path);
-    for (const std::string& line : describe_export(r, kExportToleranceDeg)) {
+    for (const std::string& line : describe_export(r)) {
       std::printf("%s\n", line.c_str());
     }
     std::printf("model: %s\n", path.c_str());
   } catch (const ExportCheckFailed& e) {
-    for (const std::string& line : describe_export(e.result(), kExportToleranceDeg)) {
+    for (const std::string& line : describe_export(e.result())) {
       std::printf("%s\n", line.c_str());
     }
     throw;
