@@ -11,3 +11,8 @@ foreach(part api tracking classes golden)
   puppet_add_test(test_runtime_instance_${part} SOURCES test_instance_${part}.cpp
                   LIBS puppet_instance_harness)
 endforeach()
+if(NOT PUPPET_RUNTIME_ONLY)
+  # The same on real recordings (they need the formats room to be read).
+  puppet_add_test(test_runtime_instance_recorded SOURCES test_instance_recorded.cpp
+                  LIBS puppet_instance_harness puppet_formats REALDATA)
+endif()

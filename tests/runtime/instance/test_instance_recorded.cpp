@@ -1,0 +1,65 @@
+// Golden outputs on recorded frames: the tiny model over real Kinect v1 recordings (MSR
+// Action3D waves, walks and a bend; a UTKinect sequence with its tracking losses), every
+// output bit hashed and compared with the recorded hash. The frames are replayed one model
+// frame each, positions rounded to whole mm as puppet-run gives them.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include "inputs/inputs.h"
+#include "instance_harness.h"
+#include "test_paths.h"
+#include "tiny_model.h"
+
+using namespace puppet;
+
+namespace {
+
+// Recorded with this test; a deliberate change of the runtime's arithmetic changes it (the
+// test prints the new value).
+constexpr std::uint64_t kGolden = 0x8ae6ac353281304cull;
+
+puppet_user_frame runtime_frame(const formats::UserFrame& f) {
+  puppet_user_frame u{};
+  for (std::size_t j = 0; j < 20; ++j) {
+    u.position_mm[j][0] = static_cast<std::int32_t>(std::lround(f.position_mm[j].x));
+    u.position_mm[j][1] = static_cast<std::int32_t>(std::lround(f.position_mm[j].y));
+    u.position_mm[j][2] = static_cast<std::int32_t>(std::lround(f.position_mm[j].z));
+    u.tracking[j] = static_cast<std::uint8_t>(f.state[j]);
+    if (u.tracking[j] != PUPPET_NOT_TRACKED) u.user_present = 1;
+  }
+  return u;
+}
+
+}  // namespace
+
+TEST_CASE("golden: every output bit on recorded frames") {
+  const test::ModelBytes model = test::tiny_model();
+  std::uint64_t hash = test::fnv1a(model.data(), model.size());
+  std::size_t frames = 0;
+  for (const char* file :
+       {"msr-action3d/a01_s01_e01_skeleton3D.txt", "msr-action3d/a02_s03_e02_skeleton3D.txt",
+        "msr-action3d/a16_s02_e01_skeleton3D.txt", "msr-action3d/a13_s02_e01_skeleton3D.txt",
+        "utkinect/joints_s01_e01.txt"}) {
+    const formats::Recording r =
+        formats::load_user_frames(test::shared_data(std::string("kinect-skeleton/") + file));
+    REQUIRE(r.joints.size() == 20);
+    test::Harness h(model);
+    for (const formats::UserFrame& f : r.frames) {
+      REQUIRE(h.step(runtime_frame(f)) == PUPPET_OK);
+      const puppet_character_pose& p = h.pose();
+      hash = test::fnv1a(h.rotations().data(), h.rotations().size() * 4, hash);
+      hash = test::fnv1a(p.root_translation_mm, sizeof p.root_translation_mm, hash);
+      hash = test::fnv1a(&p.class_index, sizeof p.class_index, hash);
+      hash = test::fnv1a(&p.user_weight_q15, sizeof p.user_weight_q15, hash);
+      const puppet_frame_trace t = h.trace();
+      hash = test::fnv1a(t.regression_q28, 12 * t.joint_count, hash);
+      hash = test::fnv1a(t.decision_values_q16, 4 * t.decision_value_count, hash);
+      ++frames;
+    }
+  }
+  std::printf("[measured] golden hash of the tiny model over %zu recorded frames: 0x%016llx\n",
+              frames, static_cast<unsigned long long>(hash));
+  CHECK(hash == kGolden);
+}
