@@ -17,8 +17,10 @@
 // the RBF kernel q30; decision values and rho Q16.16 (SVM units). Values saturate at their
 // format's range (features this far outside the training range are answered, not trapped).
 //
-// The model stores, in this order, each table starting on a 4-byte boundary and each int16
-// table zero-padded to a multiple of 4 bytes (classify/model_cost.h counts exactly this):
+// The model's classifier section (models/FORMAT.md, section 12) holds FeatureParams, then
+// SwitchParams (switch_job.h), then these, in this order, each starting on a 4-byte
+// boundary and each int16 table zero-padded to a multiple of 4 bytes (classify/model_cost.h
+// counts exactly this):
 //   ClassifierHeader    24 bytes (below)
 //   factors             int32[s]             f_j = raw / 2^factor_shift, s = scaled_dims
 //   selection           uint16[dims]         selection only: feature index of input i
@@ -28,7 +30,6 @@
 //   support vectors     int16[n][dims]       grouped by model class: raw / 2^sv_shift
 //   coefficients        int16[classes - 1][n] libsvm's sv_coef rows: raw / 2^coef_shift
 //   rho                 int32[classes (classes - 1) / 2], Q16.16, in pair order
-// (FeatureParams and the switching rule's SwitchParams complete the classifier's section.)
 //
 // Record ClassifierHeader (24 bytes, 4-byte aligned):
 //   offset size field            type    meaning

@@ -3,7 +3,6 @@
 // refused, the same bodies, and the features within the bounds the formats give
 // (docs/runtime/classifier-jobs.md).
 #include <catch2/catch.hpp>
-#include <cstdio>
 #include <cstring>
 
 #include "classify_fixtures.h"
@@ -16,21 +15,6 @@ using formats::TrackingState;
 using formats::UserFrame;
 
 namespace {
-
-void check_bounds(const test::FeatureErrors& e, const char* what) {
-  std::printf("[measured] %s: %zu frames (%zu with a body), worst", what, e.frames, e.body_frames);
-  for (int b = 0; b < test::kFeatureBlocks; ++b)
-    std::printf(" %s %.3g", test::feature_block_name(b), e.worst[b]);
-  std::printf("; pose times the lateral line %.3g mm\n", e.worst_pose_lateral);
-  CHECK(e.state_mismatches == 0);
-  CHECK(e.worst[0] <= test::kPoseBound);
-  CHECK(e.worst_pose_lateral <= test::kPoseLateralBound);
-  CHECK(e.worst[1] <= test::kSampleBound);
-  CHECK(e.worst[2] <= test::kSampleBound);
-  CHECK(e.worst[3] <= test::kSpreadBound);
-  CHECK(e.worst[4] <= test::kRootBound);
-  CHECK(e.worst[5] <= test::kRootBound);
-}
 
 std::vector<UserFrame> visitor_frames(test::SyntheticMotion motion, const test::Visitor& v) {
   return test::rounded_frames(test::synthetic_frames(motion, v, 160, 20, 20));
@@ -66,7 +50,7 @@ TEST_CASE("features: synthetic visitors of every build, place, heading and speed
       }
     }
   }
-  check_bounds(all, "synthetic visitors");
+  test::check_feature_errors(all, "synthetic visitors");
 }
 
 TEST_CASE("features: defects refuse, hold, forget and restart as the reference does") {
@@ -89,7 +73,7 @@ TEST_CASE("features: defects refuse, hold, forget and restart as the reference d
   for (int j : {kv1::WristLeft, kv1::WristRight}) frames[116].position_mm[j].x += 2500;
   for (int j : {kv1::AnkleLeft, kv1::AnkleRight}) frames[116].position_mm[j].y -= 2500;
   const test::FeatureErrors e = test::compare_features(frames);
-  check_bounds(e, "defects");
+  test::check_feature_errors(e, "defects");
   // The forgotten body's frames have no body; the shifted ones start a new one.
   trainer::FeatureExtractor reference;
   std::size_t restarts = 0;
@@ -129,6 +113,13 @@ TEST_CASE("features: a coordinate past 16 m counts as not tracked") {
   }
   test::FeatureRunner a, b;
   for (std::size_t f = 0; f < frames.size(); ++f) CHECK(a.step(far[f]) == b.step(lost[f]));
+}
+
+TEST_CASE("features: the state is what the trainer reports for it") {
+  const trainer::FeatureExtractor reference;
+  const test::FeatureRunner runner;
+  CHECK(runner.state_bytes() == reference.state_bytes());
+  CHECK(runner.state_bytes() == 180 + 10 * 72 + 138 * 4);  // state, ring, held features
 }
 
 TEST_CASE("features: Validate refuses what the job cannot run") {

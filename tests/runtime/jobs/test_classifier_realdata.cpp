@@ -55,6 +55,7 @@ struct Comparison {
   std::size_t original_same = 0;  // the same vs predict on the frames as recorded
   std::size_t switched = 0, switched_same = 0;      // class in force, runtime vs reference
   double worst_classify = 0, worst_end_to_end = 0;  // decision values, SVM units
+  double worst_coefficients = 0;  // the part due to the stored coefficients and rho
 };
 
 double worst_difference(const std::vector<std::int32_t>& fixed, const std::vector<double>& ref) {
@@ -62,6 +63,38 @@ double worst_difference(const std::vector<std::int32_t>& fixed, const std::vecto
   for (std::size_t p = 0; p < ref.size(); ++p)
     w = std::max(w, std::fabs(std::ldexp(fixed[p], -16) - ref[p]));
   return w;
+}
+
+// The decision values' error due to the stored coefficients and rho alone: the trainer's
+// kernel values in double, the sums with the trainer's and with the quantised parameters.
+double coefficient_error(const Project& p, const std::vector<double>& features) {
+  const trainer::SvmModel& svm = p.classifier.svm;
+  const trainer::QuantisedClassifier& q = p.model;
+  const Eigen::VectorXd y = p.classifier.svm_input(features);
+  const auto n = static_cast<std::size_t>(svm.sv.rows());
+  std::vector<double> k(n);
+  for (std::size_t v = 0; v < n; ++v)
+    k[v] = std::exp(-svm.gamma *
+                    (svm.sv.row(static_cast<Eigen::Index>(v)).transpose() - y).squaredNorm());
+  std::vector<std::size_t> start(svm.classes() + 1, 0);
+  for (std::size_t c = 0; c < svm.classes(); ++c) start[c + 1] = start[c] + svm.sv_count[c];
+  double worst = 0;
+  std::size_t pair = 0;
+  for (std::size_t i = 0; i < svm.classes(); ++i) {
+    for (std::size_t j = i + 1; j < svm.classes(); ++j, ++pair) {
+      double exact = -svm.rho[pair];
+      double stored = -std::ldexp(q.rho[pair], -16);
+      for (std::size_t r : {j - 1, i}) {
+        const std::size_t cls = r == j - 1 ? i : j;
+        for (std::size_t v = start[cls]; v < start[cls + 1]; ++v) {
+          exact += svm.coef(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(v)) * k[v];
+          stored += std::ldexp(q.coefficients[r * n + v], -q.header.coef_shift) * k[v];
+        }
+      }
+      worst = std::max(worst, std::fabs(stored - exact));
+    }
+  }
+  return worst;
 }
 
 void compare_sequence(const Project& p, const trainer::LabelledSequence& seq, Comparison& c) {
@@ -90,6 +123,7 @@ void compare_sequence(const Project& p, const trainer::LabelledSequence& seq, Co
       c.classify_same += alone.winner == expected;
       c.worst_classify =
           std::max(c.worst_classify, worst_difference(alone.decision_values, values));
+      c.worst_coefficients = std::max(c.worst_coefficients, coefficient_error(p, x));
       fixed = classify.run(q);
       c.original_same += fixed.winner == expected;
       std::vector<double> rounded_values;
@@ -146,23 +180,10 @@ TEST_CASE("real data: features of every MSR Action3D and UTKinect frame") {
     all.merge(test::compare_features(test::rounded_frames(seq.frames),
                                      p.classifier.feature_settings, &ranges));
   }
-  std::printf("[measured] real features: %zu frames (%zu with a body), worst", all.frames,
-              all.body_frames);
-  for (int b = 0; b < test::kFeatureBlocks; ++b)
-    std::printf(" %s %.3g", test::feature_block_name(b), all.worst[b]);
-  std::printf(
-      "; pose times the lateral line %.3g mm; in svm-scale units (2 / training range) "
-      "%.3g\n",
-      all.worst_pose_lateral, all.worst_scaled);
+  test::check_feature_errors(all, "real features");
+  std::printf("[measured] real features in svm-scale units (2 / training range): %.3g\n",
+              all.worst_scaled);
   CHECK(all.frames > 12000);
-  CHECK(all.state_mismatches == 0);
-  CHECK(all.worst[0] <= test::kPoseBound);
-  CHECK(all.worst_pose_lateral <= test::kPoseLateralBound);
-  CHECK(all.worst[1] <= test::kSampleBound);
-  CHECK(all.worst[2] <= test::kSampleBound);
-  CHECK(all.worst[3] <= test::kSpreadBound);
-  CHECK(all.worst[4] <= test::kRootBound);
-  CHECK(all.worst[5] <= test::kRootBound);
 }
 
 TEST_CASE("real data: the runtime's class agrees with predict on the training frames") {
@@ -176,6 +197,10 @@ TEST_CASE("real data: the runtime's class agrees with predict on the training fr
       clf.svm.classes(), clf.svm.support_vectors(), clf.svm.dims(), p.model.section_bytes(),
       clf.training_rows);
   std::printf(
+      "[measured] quantised: coefficients in steps of 2^-%d (largest %.4g), %zu factors "
+      "limited\n",
+      p.model.header.coef_shift, clf.svm.coef.cwiseAbs().maxCoeff(), p.model.limited_factors);
+  std::printf(
       "[measured] class agreement over %zu frames: classify job alone %.5f (%zu differ), "
       "features + classify %.5f (%zu differ) on whole-mm frames, %.5f (%zu differ) "
       "against the frames as recorded\n",
@@ -183,12 +208,12 @@ TEST_CASE("real data: the runtime's class agrees with predict on the training fr
       c.frames - c.rounded_same, fraction(c.original_same), c.frames - c.original_same);
   std::printf(
       "[measured] worst decision-value error: classify job alone %.4g, features + "
-      "classify %.4g (SVM units)\n",
-      c.worst_classify, c.worst_end_to_end);
+      "classify %.4g (SVM units); the stored coefficients and rho alone %.4g\n",
+      c.worst_classify, c.worst_end_to_end, c.worst_coefficients);
   std::printf(
       "[measured] class in force (switching 3 frames, margin 0.1): %.5f of %zu frames "
-      "the same as ClassSwitch on the double decisions\n",
-      double(c.switched_same) / double(c.switched), c.switched);
+      "(%zu differ) the same as ClassSwitch on the double decisions\n",
+      double(c.switched_same) / double(c.switched), c.switched, c.switched - c.switched_same);
   std::size_t timed = 0;
   const double per_frame = runtime_seconds_per_frame(p, &timed);
   std::printf(
@@ -197,6 +222,7 @@ TEST_CASE("real data: the runtime's class agrees with predict on the training fr
       per_frame * 1e6, timed);
   CHECK(c.frames > 12000);
   CHECK(p.model.section_bytes() == clf.cost.bytes);
+  CHECK(p.model.limited_factors == 0);
   CHECK(p.model.section_bytes() <= trainer::default_classifier_budget().limit);
   CHECK(fraction(c.classify_same) >= 0.995);
   CHECK(fraction(c.rounded_same) >= 0.995);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 
 namespace puppet::test {
 
@@ -43,7 +44,8 @@ const std::vector<rt::q24_t>& FeatureRunner::step(const formats::UserFrame& fram
 }
 
 std::size_t FeatureRunner::state_bytes() const {
-  return sizeof(state_) + history_.size() * sizeof(rt::FeatureSample);
+  return sizeof(state_) + history_.size() * sizeof(rt::FeatureSample) +
+         features_.size() * sizeof(rt::q24_t);
 }
 
 const char* feature_block_name(int block) {
@@ -96,6 +98,21 @@ FeatureErrors compare_features(const std::vector<formats::UserFrame>& frames,
     }
   }
   return e;
+}
+
+void check_feature_errors(const FeatureErrors& e, const char* what) {
+  std::printf("[measured] %s: %zu frames (%zu with a body), worst", what, e.frames, e.body_frames);
+  for (int b = 0; b < kFeatureBlocks; ++b)
+    std::printf(" %s %.3g", feature_block_name(b), e.worst[b]);
+  std::printf("; pose times the lateral line %.3g mm\n", e.worst_pose_lateral);
+  CHECK(e.state_mismatches == 0);
+  CHECK(e.worst[0] <= kPoseBound);
+  CHECK(e.worst_pose_lateral <= kPoseLateralBound);
+  CHECK(e.worst[1] <= kSampleBound);
+  CHECK(e.worst[2] <= kSampleBound);
+  CHECK(e.worst[3] <= kSpreadBound);
+  CHECK(e.worst[4] <= kRootBound);
+  CHECK(e.worst[5] <= kRootBound);
 }
 
 double from_q24(rt::q24_t v) {

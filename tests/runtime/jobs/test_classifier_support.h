@@ -26,7 +26,7 @@ class FeatureRunner {
   const std::vector<rt::q24_t>& step(const formats::UserFrame& frame);
   const rt::FeatureState& state() const { return state_; }
   const std::vector<rt::q24_t>& features() const { return features_; }
-  std::size_t state_bytes() const;  // FeatureState plus the ring
+  std::size_t state_bytes() const;  // FeatureState, the ring and the held features
 
  private:
   rt::FeatureParams params_;
@@ -70,6 +70,10 @@ struct FeatureErrors {
 FeatureErrors compare_features(const std::vector<formats::UserFrame>& frames,
                                const trainer::FeatureSettings& settings = {},
                                const std::vector<double>* ranges = nullptr);
+
+// Prints the errors ("[measured] what: ...") and checks them against the bounds above, and
+// that no frame's state differs.
+void check_feature_errors(const FeatureErrors& e, const char* what);
 
 double from_q24(rt::q24_t v);
 // round(x * 2^24), saturated: a double feature as the classify job takes it.

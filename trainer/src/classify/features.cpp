@@ -44,9 +44,11 @@ std::vector<std::string> FeatureExtractor::feature_names() const {
 }
 
 std::size_t FeatureExtractor::state_bytes() const {
-  // Ring buffer in int16, plus root (3 x int32), size, lateral vector and heading (int32
-  // each), and three counters.
-  return history_.size() * 2 + 3 * 4 + 5 * 4 + 3 * 4;
+  // The runtime's (runtime/src/jobs/features_job.h): a 72-byte FeatureSample per ring slot
+  // (33 int16 directions, the root's 3 int16), the 180-byte FeatureState (pose, root,
+  // heading, size and counters) and the features themselves (int32 each), which a refused
+  // frame holds.
+  return settings_.samples * 72 + 180 + 4 * feature_count();
 }
 
 void FeatureExtractor::reset() {

@@ -41,7 +41,8 @@ class FeatureExtractor {
   std::size_t sample_step() const { return step_; }
   std::size_t feature_count() const;
   std::vector<std::string> feature_names() const;
-  // The state the runtime keeps: the ring buffer (int16 per value) plus the body estimates.
+  // The state the runtime keeps: the ring buffer (int16 per value) plus the body estimates
+  // (FeatureJob's FeatureSample ring and FeatureState).
   std::size_t state_bytes() const;
 
   const BodyNormaliser& body() const { return body_; }
