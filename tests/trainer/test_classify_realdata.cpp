@@ -59,7 +59,7 @@ TEST_CASE("MSR Action3D, 8 actions, leave one subject out, beside the baselines"
   REQUIRE(ev.fold_subjects.size() == 3);
   REQUIRE(ev.window_frames == 30);  // 1 s at 30 fps, the findings' w = 15 at 15 fps
   CHECK(ev.classifier.max_bytes <= default_classifier_budget().limit);
-  // Measured: 0.611, 0.777, 0.875 (42 of 48 clips).
+  // Measured: 0.609, 0.775, 0.875 (42 of 48 clips).
   CHECK(ev.classifier.frame_accuracy() >= 0.58);
   CHECK(ev.classifier.frame_accuracy_after_window() >= 0.74);
   CHECK(ev.classifier.clip_accuracy() >= 0.81);
@@ -83,8 +83,8 @@ TEST_CASE("MSR Action3D with the idle class: the still ends are standing, not an
   std::fflush(stdout);
   const double idle_recall = ev.classifier.frames.recall(static_cast<std::size_t>(idle));
   std::printf("idle frames answered idle: %.3f\n", idle_recall);
-  // Measured: 549 frames moved; 0.697 per frame, 0.896 per clip (43 of 48), 0.893 of the
-  // idle frames answered idle, 4 switches to an action while standing.
+  // Measured: 549 frames moved; 0.694 per frame, 0.896 per clip (43 of 48), all idle frames
+  // answered idle, no switch to an action while standing.
   CHECK(moved > 400);
   CHECK(ev.classifier.max_bytes <= default_classifier_budget().limit);
   CHECK(ev.classifier.frame_accuracy() >= 0.66);
