@@ -26,6 +26,9 @@ if(NOT PUPPET_RUNTIME_ONLY)
     LIBS puppet_runtime puppet_formats REALDATA)
 endif()
 puppet_jobs_test(test_runtime_jobs_golden SOURCES test_golden.cpp LIBS puppet_runtime)
+# The classifier's jobs' golden bits: the runtime alone, so runtime-only and cross builds run it.
+puppet_jobs_test(test_runtime_jobs_classifier_golden SOURCES test_classifier_golden.cpp
+  LIBS puppet_runtime)
 # The classifier's jobs (features, SVM decision, switching rule) against the trainer's double
 # code and its quantiser; one support library for their runners and the classify fixtures.
 if(NOT PUPPET_RUNTIME_ONLY)
