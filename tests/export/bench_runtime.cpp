@@ -31,6 +31,7 @@
 #include "model/joint_sets.h"
 #include "project/project.h"
 #include "puppet/puppet.h"
+#include "recorded_frame.h"
 #include "test_paths.h"
 #include "training/fit_project.h"
 
@@ -38,18 +39,6 @@ using namespace puppet;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-puppet_user_frame runtime_frame(const formats::UserFrame& f) {
-  puppet_user_frame u{};
-  for (std::size_t j = 0; j < 20; ++j) {
-    u.position_mm[j][0] = static_cast<std::int32_t>(std::lround(f.position_mm[j].x));
-    u.position_mm[j][1] = static_cast<std::int32_t>(std::lround(f.position_mm[j].y));
-    u.position_mm[j][2] = static_cast<std::int32_t>(std::lround(f.position_mm[j].z));
-    u.tracking[j] = static_cast<std::uint8_t>(f.state[j]);
-  }
-  u.user_present = 1;
-  return u;
-}
 
 struct Runtime {
   std::vector<std::uint64_t> model, workspace;
@@ -160,7 +149,7 @@ int steps_only(const std::string& model_path, const std::string& frames_path) {
   Runtime rt(formats::read_file(model_path));
   const formats::Recording r = formats::load_user_frames(frames_path);
   std::vector<puppet_user_frame> frames;
-  for (const formats::UserFrame& f : r.frames) frames.push_back(runtime_frame(f));
+  for (const formats::UserFrame& f : r.frames) frames.push_back(test::recorded_frame(f));
   long long classes = 0;
   for (const puppet_user_frame& f : frames) classes += rt.step(f);
   std::printf("stepped %zu frames (%lld)\n", frames.size(), classes);
@@ -236,7 +225,7 @@ int main(int argc, char** argv) {
   std::vector<std::vector<puppet_user_frame>> inputs;
   for (const auto& s : rounded) {
     inputs.emplace_back();
-    for (const formats::UserFrame& f : s) inputs.back().push_back(runtime_frame(f));
+    for (const formats::UserFrame& f : s) inputs.back().push_back(test::recorded_frame(f));
   }
   const LibsvmModel libsvm(fit.classifier->svm);
   DoublePath reference{fit, libsvm, {}};

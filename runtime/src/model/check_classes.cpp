@@ -21,21 +21,7 @@ bool check_classes(Opening& o) {
   const ModelClass* classes = reinterpret_cast<const ModelClass*>(s.data);
   for (uint32_t k = 0; k < n; ++k) {
     const ModelClass& c = classes[k];
-    if (c.name >= o.view.strings.count) {
-      o.refuse_in(kSectionClasses)
-          .add("class ")
-          .add(k)
-          .add(": name is string ")
-          .add(uint32_t{c.name})
-          .add(" of ")
-          .add(o.view.strings.count);
-      return false;
-    }
-    if ((c.flags & ~kClassIdle) != 0 || c.reserved != 0) {
-      o.refuse_in(kSectionClasses)
-          .add("class ")
-          .add(k)
-          .add(": unknown flags or a reserved field not 0");
+    if (!o.check_record(kSectionClasses, "class", k, c.name, c.flags, kClassIdle, c.reserved)) {
       return false;
     }
     if (((c.flags & kClassIdle) != 0) != (k == idle)) {

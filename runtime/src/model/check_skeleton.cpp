@@ -40,21 +40,8 @@ bool check_skeleton(Opening& o) {
           .add(j);
       return false;
     }
-    if (joint.name >= o.view.strings.count) {
-      o.refuse_in(kSectionSkeleton)
-          .add("joint ")
-          .add(j)
-          .add(": name is string ")
-          .add(uint32_t{joint.name})
-          .add(" of ")
-          .add(o.view.strings.count);
-      return false;
-    }
-    if ((joint.flags & ~kJointEndSite) != 0 || joint.reserved != 0) {
-      o.refuse_in(kSectionSkeleton)
-          .add("joint ")
-          .add(j)
-          .add(": unknown flags or a reserved field not 0");
+    if (!o.check_record(kSectionSkeleton, "joint", j, joint.name, joint.flags, kJointEndSite,
+                        joint.reserved)) {
       return false;
     }
     if (!unit_q30(rest[j])) {

@@ -130,6 +130,30 @@ bool Opening::require(uint32_t id, uint32_t count, SectionBytes* out) {
   return false;
 }
 
+bool Opening::check_record(uint32_t section_id, const char* what, uint32_t index, uint16_t name,
+                           uint32_t flags, uint32_t known_flags, uint32_t reserved) {
+  if (name >= view.strings.count) {
+    refuse_in(section_id)
+        .add(what)
+        .add(" ")
+        .add(index)
+        .add(": name is string ")
+        .add(uint32_t{name})
+        .add(" of ")
+        .add(view.strings.count);
+    return false;
+  }
+  if ((flags & ~known_flags) != 0 || reserved != 0) {
+    refuse_in(section_id)
+        .add(what)
+        .add(" ")
+        .add(index)
+        .add(": unknown flags or a reserved field not 0");
+    return false;
+  }
+  return true;
+}
+
 Problem& Opening::refuse_in(uint32_t section_id, puppet_status why) {
   return problem->refuse(why)
       .add("section ")

@@ -19,6 +19,11 @@ struct Opening {
   SectionBytes section(uint32_t id) const;
   // The section, which must be there with `count` records; refuses otherwise.
   bool require(uint32_t id, uint32_t count, SectionBytes* out);
+  // What every named record of the model room holds: a name (a string index below the
+  // count), flags with only `known` bits, a reserved field of 0. Refuses, naming the record
+  // as "<what> <index>", otherwise.
+  bool check_record(uint32_t section_id, const char* what, uint32_t index, uint16_t name,
+                    uint32_t flags, uint32_t known_flags, uint32_t reserved);
   // Starts a message "section 3 (skeleton): " with the given status.
   Problem& refuse_in(uint32_t section_id, puppet_status why = PUPPET_ERROR_SECTION_CONTENT);
 };

@@ -13,6 +13,12 @@ foreach(part api tracking classes golden)
 endforeach()
 if(NOT PUPPET_RUNTIME_ONLY)
   # The same on real recordings (they need the formats room to be read).
+  add_library(puppet_recorded_frame STATIC recorded_frame.cpp)
+  # Only the C API's types: it links no runtime, so the trainer's tools can use it beside
+  # their own.
+  target_include_directories(puppet_recorded_frame PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                                          ${PROJECT_SOURCE_DIR}/runtime/include)
+  target_link_libraries(puppet_recorded_frame PUBLIC puppet_formats PRIVATE puppet_desktop_options)
   puppet_add_test(test_runtime_instance_recorded SOURCES test_instance_recorded.cpp
-                  LIBS puppet_instance_harness puppet_formats REALDATA)
+                  LIBS puppet_instance_harness puppet_recorded_frame REALDATA)
 endif()

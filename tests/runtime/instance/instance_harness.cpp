@@ -66,4 +66,15 @@ std::uint64_t fnv1a(const void* bytes, std::size_t size, std::uint64_t hash) {
   return hash;
 }
 
+std::uint64_t hash_step(const Harness& h, std::uint64_t hash) {
+  const puppet_character_pose& p = h.pose();
+  hash = fnv1a(h.rotations().data(), h.rotations().size() * 4, hash);
+  hash = fnv1a(p.root_translation_mm, sizeof p.root_translation_mm, hash);
+  hash = fnv1a(&p.class_index, sizeof p.class_index, hash);
+  hash = fnv1a(&p.user_weight_q15, sizeof p.user_weight_q15, hash);
+  const puppet_frame_trace t = h.trace();
+  hash = fnv1a(t.regression_q28, 12 * t.joint_count, hash);
+  return fnv1a(t.decision_values_q16, 4 * t.decision_value_count, hash);
+}
+
 }  // namespace puppet::test

@@ -42,4 +42,8 @@ double angle_between_q30(const std::int32_t* a, const std::int32_t* b);
 std::uint64_t fnv1a(const void* bytes, std::size_t size,
                     std::uint64_t hash = 0xcbf29ce484222325ull);
 
+// The fingerprint of the last step: the pose (rotations, root, class, user weight) and the
+// trace's regression values and decision values, continuing from `hash`.
+std::uint64_t hash_step(const Harness& harness, std::uint64_t hash);
+
 }  // namespace puppet::test

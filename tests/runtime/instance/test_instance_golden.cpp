@@ -17,7 +17,7 @@ namespace {
 
 // Recorded with this test. A deliberate change of the runtime's arithmetic (a job, the
 // orchestration, the tiny model) changes it: the test prints the new value to record here.
-constexpr std::uint64_t kGolden = 0x653acb68f65cd334ull;
+constexpr std::uint64_t kGolden = 0x8c7033f6529616e8ull;
 
 puppet_user_frame noisy_frame(int f, std::mt19937_64& words) {
   puppet_user_frame u = test::standing_user(0.15 * f);
@@ -44,16 +44,10 @@ TEST_CASE("golden: every output bit of 400 frames") {
   std::uint64_t hash = test::fnv1a(model.data(), model.size());
   for (int f = 0; f < 400; ++f) {
     REQUIRE(h.step(noisy_frame(f, words)) == PUPPET_OK);
-    const puppet_character_pose& p = h.pose();
-    hash = test::fnv1a(h.rotations().data(), h.rotations().size() * 4, hash);
-    hash = test::fnv1a(p.root_translation_mm, sizeof p.root_translation_mm, hash);
-    hash = test::fnv1a(&p.class_index, sizeof p.class_index, hash);
-    hash = test::fnv1a(&p.user_weight_q15, sizeof p.user_weight_q15, hash);
+    hash = test::hash_step(h, hash);
     const puppet_frame_trace t = h.trace();
     hash = test::fnv1a(t.user_channels_q28, 4 * t.user_channel_count, hash);
-    hash = test::fnv1a(t.regression_q28, 12 * t.joint_count, hash);
     hash = test::fnv1a(&t.winner, sizeof t.winner, hash);
-    hash = test::fnv1a(t.decision_values_q16, 4 * t.decision_value_count, hash);
   }
   std::printf("[measured] golden hash of the tiny model over 400 frames: 0x%016llx\n",
               static_cast<unsigned long long>(hash));

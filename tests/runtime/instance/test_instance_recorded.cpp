@@ -4,11 +4,11 @@
 // frame each, positions rounded to whole mm as puppet-run gives them.
 #include <catch2/catch.hpp>
 
-#include <cmath>
 #include <cstdio>
 
 #include "inputs/inputs.h"
 #include "instance_harness.h"
+#include "recorded_frame.h"
 #include "test_paths.h"
 #include "tiny_model.h"
 
@@ -19,18 +19,6 @@ namespace {
 // Recorded with this test; a deliberate change of the runtime's arithmetic changes it (the
 // test prints the new value).
 constexpr std::uint64_t kGolden = 0x8ae6ac353281304cull;
-
-puppet_user_frame runtime_frame(const formats::UserFrame& f) {
-  puppet_user_frame u{};
-  for (std::size_t j = 0; j < 20; ++j) {
-    u.position_mm[j][0] = static_cast<std::int32_t>(std::lround(f.position_mm[j].x));
-    u.position_mm[j][1] = static_cast<std::int32_t>(std::lround(f.position_mm[j].y));
-    u.position_mm[j][2] = static_cast<std::int32_t>(std::lround(f.position_mm[j].z));
-    u.tracking[j] = static_cast<std::uint8_t>(f.state[j]);
-    if (u.tracking[j] != PUPPET_NOT_TRACKED) u.user_present = 1;
-  }
-  return u;
-}
 
 }  // namespace
 
@@ -47,15 +35,8 @@ TEST_CASE("golden: every output bit on recorded frames") {
     REQUIRE(r.joints.size() == 20);
     test::Harness h(model);
     for (const formats::UserFrame& f : r.frames) {
-      REQUIRE(h.step(runtime_frame(f)) == PUPPET_OK);
-      const puppet_character_pose& p = h.pose();
-      hash = test::fnv1a(h.rotations().data(), h.rotations().size() * 4, hash);
-      hash = test::fnv1a(p.root_translation_mm, sizeof p.root_translation_mm, hash);
-      hash = test::fnv1a(&p.class_index, sizeof p.class_index, hash);
-      hash = test::fnv1a(&p.user_weight_q15, sizeof p.user_weight_q15, hash);
-      const puppet_frame_trace t = h.trace();
-      hash = test::fnv1a(t.regression_q28, 12 * t.joint_count, hash);
-      hash = test::fnv1a(t.decision_values_q16, 4 * t.decision_value_count, hash);
+      REQUIRE(h.step(test::recorded_frame(f)) == PUPPET_OK);
+      hash = test::hash_step(h, hash);
       ++frames;
     }
   }

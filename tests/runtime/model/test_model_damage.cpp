@@ -63,13 +63,16 @@ TEST_CASE("every truncation of a valid model is refused as truncated") {
   }
 }
 
-TEST_CASE("random byte changes are refused (by the checksum) or open validly") {
+// kFlips damaged copies of the tiny model (resealed behind a valid checksum when asked):
+// each refused cleanly, or opened and run.
+Tally damage_many(std::uint64_t seed, bool behind_checksum) {
   const ModelBytes good = test::tiny_model();
-  std::mt19937_64 random(20240611);
+  std::mt19937_64 random(seed);
   Tally tally;
   for (int i = 0; i < kFlips; ++i) {
     ModelBytes bytes = good;
     damage(bytes, random);
+    if (behind_checksum) test::reseal(bytes);
     puppet_model_info info;
     const puppet_status status = puppet_model_check(bytes.data(), bytes.size(), &info);
     if (status == PUPPET_OK) {
@@ -81,30 +84,18 @@ TEST_CASE("random byte changes are refused (by the checksum) or open validly") {
       ++tally.by_status[status];
     }
   }
+  return tally;
+}
+
+TEST_CASE("random byte changes are refused (by the checksum) or open validly") {
+  Tally tally = damage_many(20240611, false);
   tally.print("random changes");
   // A change the CRC misses is 2^-32 likely; the header's own fields are checked first.
   CHECK(tally.by_status[PUPPET_ERROR_CHECKSUM] > kFlips * 8 / 10);
 }
 
 TEST_CASE("random changes behind a valid checksum reach every later check") {
-  const ModelBytes good = test::tiny_model();
-  std::mt19937_64 random(7);
-  Tally tally;
-  for (int i = 0; i < kFlips; ++i) {
-    ModelBytes bytes = good;
-    damage(bytes, random);
-    test::reseal(bytes);
-    puppet_model_info info;
-    const puppet_status status = puppet_model_check(bytes.data(), bytes.size(), &info);
-    if (status == PUPPET_OK) {
-      ++tally.opened;
-      test::run_frames(bytes);
-    } else {
-      INFO(info.message);
-      REQUIRE(refused_cleanly(status, info));
-      ++tally.by_status[status];
-    }
-  }
+  Tally tally = damage_many(7, true);
   tally.print("changes behind a valid checksum");
   CHECK(tally.by_status[PUPPET_ERROR_CHECKSUM] == 0);
   // Both kinds of refusal after the checksum occur, and some damaged models still open
