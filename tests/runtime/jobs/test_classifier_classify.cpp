@@ -251,19 +251,8 @@ TEST_CASE("classify: Validate refuses malformed models and short spans") {
   test::ClassifyRunner runner(good);
   std::vector<rt::q24_t> features(rt::kFeatureCount, 0);
   CHECK(runner.run(features).winner == 0);
-  std::vector<std::int32_t> scaled(rt::kFeatureCount), input(rt::kFeatureCount), kernel(3),
-      decisions(3);
-  std::vector<std::uint16_t> votes(3);
-  std::int32_t winner = -1;
-  rt::ClassifyJob job;
-  job.model = good.view();
-  job.features = {features.data(), features.size()};
-  job.scaled = {scaled.data(), scaled.size()};
-  job.input = {input.data(), input.size()};
-  job.kernel = {kernel.data(), kernel.size()};
-  job.votes = {votes.data(), votes.size()};
-  job.decision_values = {decisions.data(), decisions.size()};
-  job.winner = &winner;
+  test::ClassifyScratch scratch(good.header);
+  rt::ClassifyJob job = scratch.job(good.view(), features);
   CHECK(job.Validate());
   job.decision_values.size = 2;
   CHECK_FALSE(job.Run());

@@ -11,6 +11,7 @@
 #include "jobs/classify_job.h"
 #include "jobs/features_job.h"
 #include "jobs/switch_job.h"
+#include "test_classifier_scratch.h"
 
 using namespace puppet::rt;
 
@@ -134,10 +135,7 @@ Model random_model(std::mt19937_64& rng, bool rbf, uint16_t dims, uint16_t k) {
 // Random features through the model, the winners through the switching rule.
 // Returns how many runs the class in force changed (the rule must have been exercised).
 int classify_and_switch(std::mt19937_64& rng, const Model& m, Hash& h) {
-  const ClassifierHeader& hd = m.header;
-  std::vector<int32_t> scaled(hd.scaled_dims), input(hd.dims), kernel(hd.support_vectors),
-      decisions(class_pairs(hd.classes));
-  std::vector<uint16_t> votes(hd.classes);
+  puppet::test::ClassifyScratch scratch(m.header);
   std::vector<q24_t> x(kFeatureCount);
   const SwitchParams rule = {6554, 2, 0};
   SwitchState state;
@@ -145,25 +143,16 @@ int classify_and_switch(std::mt19937_64& rng, const Model& m, Hash& h) {
   int switches = 0;
   for (int run = 0; run < 1500; ++run) {
     for (q24_t& v : x) v = draw(rng, 26);
-    int32_t winner = -1;
-    ClassifyJob job;
-    job.model = m.view();
-    job.features = {x.data(), x.size()};
-    job.scaled = {scaled.data(), scaled.size()};
-    job.input = {input.data(), input.size()};
-    job.kernel = {kernel.data(), kernel.size()};
-    job.votes = {votes.data(), votes.size()};
-    job.decision_values = {decisions.data(), decisions.size()};
-    job.winner = &winner;
-    REQUIRE(job.Run());
-    for (int32_t d : decisions) h.add(d);
+    REQUIRE(scratch.job(m.view(), x).Run());
+    const int32_t winner = scratch.winner;
+    for (int32_t d : scratch.decisions) h.add(d);
     h.add(winner);
     SwitchJob s;
     s.params = &rule;
     s.state = &state;
     s.has_body = (rng() >> 61) != 0;
     s.winner = winner;
-    s.decision_values = {decisions.data(), decisions.size()};
+    s.decision_values = {scratch.decisions.data(), scratch.decisions.size()};
     s.classes = {m.classes.data(), m.classes.size()};
     const int16_t before = state.current;
     REQUIRE(s.Run());

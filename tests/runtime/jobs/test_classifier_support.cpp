@@ -132,26 +132,11 @@ std::vector<rt::q24_t> to_q24(const std::vector<double>& features) {
 }
 
 ClassifyRunner::ClassifyRunner(const trainer::QuantisedClassifier& model)
-    : model_(model),
-      scaled_(model.header.scaled_dims),
-      input_(model.header.dims),
-      kernel_(model.header.support_vectors),
-      decisions_(rt::class_pairs(model.header.classes)),
-      votes_(model.header.classes) {}
+    : model_(model), scratch_(model.header) {}
 
 FixedDecision ClassifyRunner::run(const std::vector<rt::q24_t>& features) {
-  rt::ClassifyJob job;
-  job.model = model_.view();
-  job.features = {features.data(), features.size()};
-  job.scaled = {scaled_.data(), scaled_.size()};
-  job.input = {input_.data(), input_.size()};
-  job.kernel = {kernel_.data(), kernel_.size()};
-  job.votes = {votes_.data(), votes_.size()};
-  job.decision_values = {decisions_.data(), decisions_.size()};
-  std::int32_t winner = -1;
-  job.winner = &winner;
-  REQUIRE(job.Run());
-  return {winner, decisions_};
+  REQUIRE(scratch_.job(model_.view(), features).Run());
+  return {scratch_.winner, scratch_.decisions};
 }
 
 }  // namespace puppet::test

@@ -12,6 +12,7 @@
 #include "jobs/features_job.h"
 #include "jobs/switch_job.h"
 #include "model/recording.h"
+#include "test_classifier_scratch.h"
 
 namespace puppet::test {
 
@@ -92,8 +93,7 @@ class ClassifyRunner {
 
  private:
   const trainer::QuantisedClassifier& model_;
-  std::vector<std::int32_t> scaled_, input_, kernel_, decisions_;
-  std::vector<std::uint16_t> votes_;
+  ClassifyScratch scratch_;
 };
 
 }  // namespace puppet::test
