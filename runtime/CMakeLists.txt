@@ -1,7 +1,11 @@
 # The fixed-point runtime: no heap, no floating point, no exceptions, no RTTI, no library
 # beyond <stdint.h>/<stddef.h> and memcpy/memset. The flags make a violation a compile
 # error; the symbol check after every build makes a stray dependency a build error.
-add_library(puppet_runtime STATIC
+#
+# The sources compile into an object library; the static library holds them partially
+# linked into one object, so every reference between the runtime's own files is resolved
+# inside it and `nm -u` of the library lists exactly what it needs from outside.
+add_library(puppet_runtime_objects OBJECT
   src/version.cpp
 )
 # One folder per room: fixed (Q-format math), model (the file, validated in place), jobs
@@ -10,14 +14,26 @@ add_library(puppet_runtime STATIC
 foreach(part fixed model jobs instance)
   include(src/${part}/sources.cmake OPTIONAL)
 endforeach()
-target_include_directories(puppet_runtime PUBLIC include PRIVATE src)
-target_link_libraries(puppet_runtime PRIVATE puppet_runtime_warnings)
-target_compile_options(puppet_runtime PRIVATE
+target_include_directories(puppet_runtime_objects PUBLIC include PRIVATE src)
+target_link_libraries(puppet_runtime_objects PRIVATE puppet_runtime_warnings)
+target_compile_options(puppet_runtime_objects PRIVATE
   $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics>
   -ffreestanding -fno-asynchronous-unwind-tables)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  target_compile_options(puppet_runtime PRIVATE -mgeneral-regs-only)
+  target_compile_options(puppet_runtime_objects PRIVATE -mgeneral-regs-only)
 endif()
+
+set(PUPPET_RUNTIME_OBJECT ${CMAKE_CURRENT_BINARY_DIR}/puppet_runtime.o)
+add_custom_command(OUTPUT ${PUPPET_RUNTIME_OBJECT}
+  COMMAND ${CMAKE_CXX_COMPILER} -r -nostdlib -o ${PUPPET_RUNTIME_OBJECT}
+          $<TARGET_OBJECTS:puppet_runtime_objects>
+  DEPENDS puppet_runtime_objects $<TARGET_OBJECTS:puppet_runtime_objects>
+  COMMAND_EXPAND_LISTS
+  COMMENT "Linking the runtime's objects into one")
+set_source_files_properties(${PUPPET_RUNTIME_OBJECT} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+add_library(puppet_runtime STATIC ${PUPPET_RUNTIME_OBJECT})
+set_target_properties(puppet_runtime PROPERTIES LINKER_LANGUAGE CXX)
+target_include_directories(puppet_runtime PUBLIC include)
 
 if(NOT CMAKE_CROSSCOMPILING OR CMAKE_NM)
   add_custom_command(TARGET puppet_runtime POST_BUILD

@@ -1,5 +1,5 @@
 # Q-format math of the runtime: one function family per file (docs/runtime/fixed-point.md).
-target_sources(puppet_runtime PRIVATE
+target_sources(puppet_runtime_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/isqrt.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reciprocal.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cordic.cpp

@@ -1,6 +1,6 @@
 # The C API and an instance's life: workspace layout, model summary, the per-frame
 # orchestration of the jobs (step.cpp).
-target_sources(puppet_runtime PRIVATE
+target_sources(puppet_runtime_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/status_messages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/user_input.cpp
   ${CMAKE_CURRENT_LIST_DIR}/workspace_layout.cpp

@@ -1,5 +1,5 @@
 # The runtime's per-frame jobs: one struct per step, spans in and out (docs/runtime/jobs.md).
-target_sources(puppet_runtime PRIVATE
+target_sources(puppet_runtime_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/user_torso.cpp
   ${CMAKE_CURRENT_LIST_DIR}/user_angles_job.cpp
   ${CMAKE_CURRENT_LIST_DIR}/regression_forms.cpp

@@ -1,6 +1,6 @@
 # The model file read in place: layout (model_format.h), validation (open_model.h and the
 # check_*.cpp it runs in order) and the typed view of a valid model (model_view.h).
-target_sources(puppet_runtime PRIVATE
+target_sources(puppet_runtime_objects PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/crc32.cpp
   ${CMAKE_CURRENT_LIST_DIR}/problem.cpp
   ${CMAKE_CURRENT_LIST_DIR}/section_specs.cpp
