@@ -3,9 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "cli_runner.h"
 #include "core/files.h"
@@ -13,17 +11,6 @@
 #include "tiny_project.h"
 
 using namespace puppet;
-
-namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-}  // namespace
 
 TEST_CASE("puppet-train fit writes the summary and the report") {
   const test::TinyProject tiny = test::make_tiny_project(test::scratch_dir("cli_fit"));
@@ -34,12 +21,13 @@ TEST_CASE("puppet-train fit writes the summary and the report") {
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Contains("EarL.x") && Catch::Contains("classifier: 2 classes"));
   CHECK(r.err.empty());  // no progress lines when stderr is not a terminal
-  const nlohmann::json report = nlohmann::json::parse(slurp(tiny.dir + "/report/report.json"));
+  const nlohmann::json report =
+      nlohmann::json::parse(formats::read_file(tiny.dir + "/report/report.json"));
   bool ear = false;
   for (const auto& c : report["regression"]["channels"]) ear = ear || c["channel"] == "EarL.x";
   CHECK(ear);
   CHECK(report["classifier"]["support_vectors"].get<int>() > 0);
-  CHECK_THAT(slurp(tiny.dir + "/report/report.html"), Catch::Contains("EarL.x"));
+  CHECK_THAT(formats::read_file(tiny.dir + "/report/report.html"), Catch::Contains("EarL.x"));
 }
 
 TEST_CASE("puppet-train eval prints the accuracy beside the baselines") {

@@ -5,9 +5,8 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
+#include "core/files.h"
 #include "fit/user_angles.h"
 #include "husky_project.h"
 #include "project/project.h"
@@ -24,13 +23,6 @@ const trainer::FittedChannel* find_channel(const trainer::PairsFit& fit, const s
     if (c.name == name) return &c;
   }
   return nullptr;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace
@@ -83,11 +75,12 @@ TEST_CASE("fit on the real Husky project: matching, ear regressions, classifier,
 
   // The report: one self-contained HTML file and the JSON with the same figures.
   trainer::write_report(dir + "/report", fit);
-  const std::string html = slurp(dir + "/report/report.html");
+  const std::string html = formats::read_file(dir + "/report/report.html");
   CHECK_THAT(html, Catch::Contains("<svg") && Catch::Contains("Ear1.L.x") &&
                        Catch::Contains("Confusion matrix"));
   CHECK(html.find("<script") == std::string::npos);
-  const nlohmann::json json = nlohmann::json::parse(slurp(dir + "/report/report.json"));
+  const nlohmann::json json =
+      nlohmann::json::parse(formats::read_file(dir + "/report/report.json"));
   CHECK(json["classifier"]["support_vectors"] == k.cost.support_vectors);
   CHECK(json["classifier"]["evaluation"]["classifier"]["clip_accuracy"] == s.clip_accuracy());
 }

@@ -128,17 +128,23 @@ std::vector<std::string> expand_example_files(const ClassExample& example) {
   return found;
 }
 
+FormatError project_error(const Project& project, const ProjectSource& where,
+                          const std::string& reason) {
+  const std::string file = project.file.empty() ? std::string("<project>") : project.file;
+  return FormatError(Location::at_line(file, where.line ? where.line : 1),
+                     where.key.empty() ? reason : where.key + ": " + reason);
+}
+
 std::vector<FormatError> check_project_files(const Project& project) {
   std::vector<FormatError> missing;
-  std::string file = project.file.empty() ? std::string("<project>") : project.file;
   auto check = [&](const ProjectPath& p) {
     std::error_code ec;
     if (std::filesystem::is_regular_file(p.resolved, ec)) return;
     std::string looked = p.resolved == p.as_written ? "" : " (looked for '" + p.resolved + "')";
     std::string what =
         std::filesystem::exists(p.resolved, ec) ? "is not a regular file" : "does not exist";
-    missing.emplace_back(Location::at_line(file, p.source.line),
-                         p.source.key + ": file '" + p.as_written + "' " + what + looked);
+    missing.push_back(
+        project_error(project, p.source, "file '" + p.as_written + "' " + what + looked));
   };
   if (project.user.skeleton) check(*project.user.skeleton);
   if (project.user.joint_map) check(*project.user.joint_map);
@@ -153,9 +159,8 @@ std::vector<FormatError> check_project_files(const Project& project) {
       if (!is_file_pattern(e.file.file.resolved)) {
         check(e.file.file);
       } else if (expand_example_files(e).empty()) {
-        missing.emplace_back(
-            Location::at_line(file, e.file.file.source.line),
-            e.file.file.source.key + ": no file matches '" + e.file.file.as_written + "'");
+        missing.push_back(project_error(project, e.file.file.source,
+                                        "no file matches '" + e.file.file.as_written + "'"));
       }
     }
   }

@@ -194,6 +194,11 @@ void write_project(const std::string& path, const Project& project);
 std::vector<std::string> expand_example_files(const ClassExample& example);
 bool is_file_pattern(const std::string& path);
 
+// An error at one value of the project file: "FILE:LINE: key: reason" (the whole file's
+// line 1 when the source has no line; no key when it has none).
+FormatError project_error(const Project& project, const ProjectSource& where,
+                          const std::string& reason);
+
 // One error per referenced file that does not exist (or is not a regular file), naming the
 // project file, the line, the key and the path. Empty when all are there.
 std::vector<FormatError> check_project_files(const Project& project);

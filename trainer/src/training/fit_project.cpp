@@ -1,6 +1,7 @@
 #include "training/fit_project.h"
 
 #include <chrono>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
@@ -48,35 +49,24 @@ std::vector<JointMatch> kinect_matches(const ProjectMatch& match,
   return out;
 }
 
-// A joint the paired clips never turn (every channel within `still_rad` of its first value)
-// has nothing to learn from; fitting it would only fit a constant.
-bool moves_in_pairs(const formats::Skeleton& skeleton, const std::vector<PairMotion>& pairs,
-                    int joint) {
-  constexpr double kStillRad = 0.5 * 3.14159265358979323846 / 180;  // half a degree
+// Per character joint: whether a paired clip turns it (some channel leaves its value in the
+// clip's first frame by more than half a degree). A joint no clip turns has nothing to learn
+// from; fitting it would only fit a constant.
+std::vector<bool> joints_moved(const formats::Skeleton& skeleton,
+                               const std::vector<PairMotion>& pairs) {
+  constexpr double kStillRad = 0.5 * 3.14159265358979323846 / 180;
+  std::vector<bool> moved(skeleton.size(), false);
   for (const PairMotion& p : pairs) {
-    std::vector<double> first;
-    for (std::size_t f = 0; f < p.character.frame_count(); ++f) {
+    if (p.character.frame_count() == 0) continue;
+    const std::vector<double> first = character_channels(skeleton, p.character, 0);
+    for (std::size_t f = 1; f < p.character.frame_count(); ++f) {
       const std::vector<double> v = character_channels(skeleton, p.character, f);
-      const std::size_t base = static_cast<std::size_t>(joint) * kCharacterChannelsPerJoint;
-      std::vector<double> mine(v.begin() + static_cast<std::ptrdiff_t>(base),
-                               v.begin() + static_cast<std::ptrdiff_t>(base) + 3);
-      if (first.empty()) first = mine;
-      for (int a = 0; a < 3; ++a) {
-        if (std::abs(mine[static_cast<std::size_t>(a)] - first[static_cast<std::size_t>(a)]) >
-            kStillRad) {
-          return true;
-        }
+      for (std::size_t c = 0; c < v.size(); ++c) {
+        if (std::abs(v[c] - first[c]) > kStillRad) moved[c / kCharacterChannelsPerJoint] = true;
       }
     }
   }
-  return false;
-}
-
-[[noreturn]] void fail_at(const formats::Project& project, const formats::ProjectSource& where,
-                          const std::string& reason) {
-  const std::string file = project.file.empty() ? std::string("<project>") : project.file;
-  throw formats::FormatError(formats::Location::at_line(file, where.line ? where.line : 1),
-                             where.key + ": " + reason);
+  return moved;
 }
 
 // [regression] drivers must name a fitted character joint and a user channel.
@@ -86,20 +76,24 @@ std::vector<FixedDriver> fixed_drivers(const formats::Project& project,
   std::vector<FixedDriver> out;
   for (const formats::RegressionDriver& d : project.regression.drivers) {
     const int joint = skeleton.find(d.joint);
-    if (joint < 0) fail_at(project, d.source, "the character has no joint '" + d.joint + "'");
+    if (joint < 0)
+      throw formats::project_error(project, d.source,
+                                   "the character has no joint '" + d.joint + "'");
     bool is_fitted = false;
     for (const JointMatch& m : fitted) is_fitted = is_fitted || m.character_joint == joint;
     if (!is_fitted) {
-      fail_at(project, d.source,
-              "joint '" + d.joint +
-                  "' is not fitted: it is unmatched, or no paired clip moves it (pin it in "
-                  "[matching] and animate it in a [[pair]] clip)");
+      throw formats::project_error(
+          project, d.source,
+          "joint '" + d.joint +
+              "' is not fitted: it is unmatched, or no paired clip moves it (pin it in "
+              "[matching] and animate it in a [[pair]] clip)");
     }
     if (find_user_channel(d.user) < 0) {
-      fail_at(project, d.source,
-              "no user channel '" + d.user +
-                  "' (channels are JOINT.swing_a, JOINT.swing_b, HipCenter.lean_forward, "
-                  "HipCenter.lean_right, HipCenter.heading; docs/fit.md)");
+      throw formats::project_error(
+          project, d.source,
+          "no user channel '" + d.user +
+              "' (channels are JOINT.swing_a, JOINT.swing_b, HipCenter.lean_forward, "
+              "HipCenter.lean_right, HipCenter.heading; docs/fit.md)");
     }
     out.push_back({d.joint, d.channel, d.user});
   }
@@ -158,11 +152,10 @@ FitResult fit_project(const formats::Project& project, const FitOptions& options
   r.timings.matching_s = step.lap();
 
   if (!project.pairs.empty()) {
+    const std::vector<bool> moved = joints_moved(r.data.character.skeleton, r.data.pairs);
     std::vector<JointMatch> moving;
     for (const JointMatch& m : r.joint_matches) {
-      if (moves_in_pairs(r.data.character.skeleton, r.data.pairs, m.character_joint)) {
-        moving.push_back(m);
-      }
+      if (moved[static_cast<std::size_t>(m.character_joint)]) moving.push_back(m);
     }
     if (moving.empty()) {
       r.notes.push_back("no matched character joint moves in the paired clips: no regression");

@@ -12,13 +12,10 @@ namespace puppet::trainer {
 namespace {
 
 using formats::FormatError;
-using formats::Location;
 
 [[noreturn]] void fail_at(const formats::Project& project, const formats::ProjectSource& where,
                           const std::string& reason) {
-  const std::string file = project.file.empty() ? std::string("<project>") : project.file;
-  throw FormatError(Location::at_line(file, where.line ? where.line : 1),
-                    where.key.empty() ? reason : where.key + ": " + reason);
+  throw formats::project_error(project, where, reason);
 }
 
 // Runs `load`, turning any error of the file it reads into one at the project's key.

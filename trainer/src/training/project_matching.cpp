@@ -69,10 +69,7 @@ void check_joint(const formats::Project& project, const formats::JointPair& pair
     reason +=
         "does not exist" + (guess.empty() ? std::string() : "; did you mean '" + guess + "'?");
   }
-  const std::string file = project.file.empty() ? std::string("<project>") : project.file;
-  throw formats::FormatError(
-      formats::Location::at_line(file, pair.source.line ? pair.source.line : 1),
-      pair.source.key + ": " + reason);
+  throw formats::project_error(project, pair.source, reason);
 }
 
 }  // namespace
