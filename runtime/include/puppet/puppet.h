@@ -130,7 +130,9 @@ puppet_status puppet_reset(puppet_instance* instance);
 /* What the last step computed on the way, for tests and for the trainer's check of its own
  * exports: pointers into the workspace, valid until the next step or reset. */
 typedef struct puppet_frame_trace {
-  const int32_t* user_channels_q28; /* the user's angle channels (angle q28, radians * 2^28) */
+  const int32_t* user_channels_q28; /* the user's angle channels (angle q28, radians * 2^28);
+                                       only the bones the model's regressions read, and the
+                                       bones above them, are computed: the others read 0 */
   uint32_t user_channel_count;      /* 60: models/FORMAT.md, "user bones" */
   const int32_t* regression_q28;    /* 3 per character joint (x, y, z): the regression's
                                        rotation vector from rest, angle q28; 0 where none */

@@ -52,14 +52,28 @@ struct U128 {
   uint64_t lo;
 };
 
-// The exact product a * b.
-constexpr U128 multiply_wide(uint64_t a, uint64_t b) {
+// The exact product a * b from four 32 x 32 -> 64-bit multiplies: what a 32-bit target
+// has. multiply_wide below uses it where the compiler has no 128-bit integer.
+constexpr U128 multiply_wide_by_halves(uint64_t a, uint64_t b) {
   const uint64_t a_lo = a & 0xFFFFFFFFu, a_hi = a >> 32;
   const uint64_t b_lo = b & 0xFFFFFFFFu, b_hi = b >> 32;
   const uint64_t ll = a_lo * b_lo, lh = a_lo * b_hi, hl = a_hi * b_lo, hh = a_hi * b_hi;
   // The middle column: at most 3 * (2^32 - 1), no overflow.
   const uint64_t middle = (ll >> 32) + (lh & 0xFFFFFFFFu) + (hl & 0xFFFFFFFFu);
   return {hh + (lh >> 32) + (hl >> 32) + (middle >> 32), (middle << 32) | (ll & 0xFFFFFFFFu)};
+}
+
+// The exact product a * b. A 64-bit target's compiler has unsigned __int128, and one
+// widening multiply instead of four (the RBF kernel's exp takes eight per support vector);
+// both give the same bits (test_bits checks the halves against __int128).
+constexpr U128 multiply_wide(uint64_t a, uint64_t b) {
+#if defined(__SIZEOF_INT128__)
+  __extension__ typedef unsigned __int128 Unsigned128;  // GCC and Clang, not ISO C++
+  const Unsigned128 product = static_cast<Unsigned128>(a) * b;
+  return {static_cast<uint64_t>(product >> 64), static_cast<uint64_t>(product)};
+#else
+  return multiply_wide_by_halves(a, b);
+#endif
 }
 
 // The low 64 bits of floor(v / 2^n), n in [0, 127].

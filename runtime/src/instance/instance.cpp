@@ -36,6 +36,10 @@ void place_arrays(puppet_instance* instance, uint8_t* workspace) {
     instance->votes = reinterpret_cast<uint16_t*>(workspace + w.votes);
   }
   find_driver_joints(instance->model, instance->driver_joints);
+  instance->wanted_bones = 0;
+  for (size_t i = 0; i < instance->model.regression.size; ++i) {
+    instance->wanted_bones |= user_bone_of_channel(instance->model.regression[i].user_channel);
+  }
   instance->ease_step = ease_step(instance->model.settings->ease_frames);
 }
 

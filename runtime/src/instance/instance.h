@@ -37,6 +37,7 @@ struct puppet_instance {
 
   // Made at init from the model, constant afterwards.
   uint32_t* driver_joints;  // [joints]: bit u set when a regression of the joint reads user joint u
+  uint32_t wanted_bones;    // the user bones whose channels the regressions read (UserAnglesJob)
 
   // Per-frame state (reset_state sets it).
   puppet::rt::UserInput input;

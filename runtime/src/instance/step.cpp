@@ -41,6 +41,7 @@ void read_angles(puppet_instance& p) {
   angles.positions = {p.input.positions, kUserJointCount};
   angles.bones = {p.model.user_bones, kUserBoneCount};
   angles.channels = {p.user_channels, kUserChannelCount};
+  angles.wanted_bones = p.wanted_bones;
   angles.Run();  // positions are held within +-20 m and the bones were validated
 }
 

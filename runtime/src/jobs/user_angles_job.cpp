@@ -47,8 +47,20 @@ bool UserAnglesJob::Validate() const {
   return true;
 }
 
+uint32_t user_bones_computed(Span<const UserBoneRecord> bones, uint32_t wanted) {
+  uint32_t computed = wanted & kEveryUserBone;
+  // Children come after their parents, so walking back carries each need up the chain.
+  for (size_t i = bones.size; i-- > 0;) {
+    const UserBoneRecord& bone = bones[i];
+    const bool needed = (computed >> bone.joint) & 1u;
+    if (needed && (bone.flags & kUserBoneTorsoParent) == 0) computed |= uint32_t{1} << bone.parent;
+  }
+  return computed;
+}
+
 bool UserAnglesJob::Run() const {
   if (!Validate()) return false;
+  const uint32_t computed = user_bones_computed(bones, wanted_bones);
   const Vec3Mm* p = positions.data;
   const TorsoFrameQ30 torso = user_torso_frame(p);
   user_root_channels(torso, channels.data);
@@ -59,6 +71,11 @@ bool UserAnglesJob::Run() const {
   for (QuatQ30& q : segment) q = kQuatIdentity;
   for (size_t i = 0; i < bones.size; ++i) {
     const UserBoneRecord& bone = bones[i];
+    angle_q28_t* out = channels.data + user_bone_first_channel(bone.joint);
+    if (((computed >> bone.joint) & 1u) == 0) {
+      out[0] = out[1] = out[2] = 0;
+      continue;
+    }
     const bool in_torso = (bone.flags & kUserBoneTorsoParent) != 0;
     const QuatQ30 in = in_torso ? kQuatIdentity : segment[bone.parent];
     const Vec3Mm from = p[bone.parent], to = p[bone.joint];
@@ -74,7 +91,6 @@ bool UserAnglesJob::Run() const {
     }
     const bool still = v.x == 0 && v.y == 0 && v.z == 0;
     segment[bone.joint] = still ? in : quat_normalize(quat_multiply(in, quat_from_rotvec(v))).q;
-    angle_q28_t* out = channels.data + user_bone_first_channel(bone.joint);
     out[0] = project(v, bone.a);
     out[1] = project(v, bone.b);
     out[2] = static_cast<angle_q28_t>(norm3_rounded(v.x, v.y, v.z));

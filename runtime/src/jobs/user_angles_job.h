@@ -49,6 +49,13 @@ constexpr size_t user_bone_first_channel(size_t joint) {
 
 constexpr uint8_t kUserBoneTorsoParent = 1;
 
+// A set of bones as a mask: bit j for the bone ending at kv1 joint j (1..19).
+constexpr uint32_t kEveryUserBone = ((uint32_t{1} << kUserJointCount) - 1) & ~uint32_t{1};
+// The bone whose channels include `channel`, as its mask bit; 0 for the root's three.
+constexpr uint32_t user_bone_of_channel(size_t channel) {
+  return channel < 3 || channel >= kUserChannelCount ? 0 : uint32_t{1} << ((channel - 3) / 3 + 1);
+}
+
 struct UserBoneRecord {
   Vec3Q30 r;
   Vec3Q30 a;
@@ -65,6 +72,12 @@ struct UserAnglesJob {
   Span<const Vec3Mm> positions;      // 20 joints, mm, Kinect camera space, kv1 order
   Span<const UserBoneRecord> bones;  // 19 records (above)
   Span<angle_q28_t> channels;        // at least kUserChannelCount
+  // The bones whose channels the caller reads (kEveryUserBone: all). A bone read in its
+  // parent bone's frame needs that bone's swing, so the job also computes every bone that
+  // carries a wanted one; the rest are not computed and their channels read 0. A model's
+  // regressions read a few of the 57 bone channels, and each bone costs a normalisation, a
+  // swing and a quaternion product.
+  uint32_t wanted_bones = kEveryUserBone;
 
   // True when every span has its size, every position lies within +-kUserMaxCoordinateMm
   // and every record is well formed (joint, parent, flags, reserved as above). The
@@ -76,5 +89,10 @@ struct UserAnglesJob {
   // frame through, a bone exactly against its reference reads pi a (swing_a = pi, swing = pi).
   bool Run() const;
 };
+
+// `wanted` with every bone that carries one of them (the parent bones read in their own
+// segment frame, up to the trunk): what UserAnglesJob computes for it. Bits outside
+// kEveryUserBone are dropped. `bones` as UserAnglesJob takes them (19 records, parents first).
+uint32_t user_bones_computed(Span<const UserBoneRecord> bones, uint32_t wanted);
 
 }  // namespace puppet::rt

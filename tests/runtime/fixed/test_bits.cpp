@@ -126,7 +126,7 @@ TEST_CASE("WideSum holds sums of four int32 products exactly") {
   REQUIRE(big.round_shift_saturated(30) == INT32_MAX);
 }
 
-TEST_CASE("multiply_wide and the 128-bit shifts match unsigned __int128") {
+TEST_CASE("multiply_wide, its 32-bit halves and the 128-bit shifts match unsigned __int128") {
   std::mt19937_64 rng(4);
   const uint64_t edges[] = {
       0, 1, 2, UINT64_MAX, UINT64_MAX - 1, uint64_t{1} << 63, 0xFFFFFFFFu, uint64_t{1} << 32};
@@ -134,9 +134,12 @@ TEST_CASE("multiply_wide and the 128-bit shifts match unsigned __int128") {
     const uint64_t a = i < 64 ? edges[i % 8] : rng() >> (rng() % 64);
     const uint64_t b = i < 64 ? edges[i / 8] : rng() >> (rng() % 64);
     const U128 p = multiply_wide(a, b);
+    const U128 halves = multiply_wide_by_halves(a, b);  // the 32-bit targets' path
     const uint128 exact = uint128{a} * b;
     REQUIRE(p.hi == static_cast<uint64_t>(exact >> 64));
     REQUIRE(p.lo == static_cast<uint64_t>(exact));
+    REQUIRE(halves.hi == p.hi);
+    REQUIRE(halves.lo == p.lo);
     const int n = static_cast<int>(rng() % 128);
     REQUIRE(shift_right_low64(p, n) == static_cast<uint64_t>(exact >> n));
     if (n >= 1) {

@@ -174,3 +174,43 @@ TEST_CASE("user angles: malformed inputs are refused and nothing is written") {
   CHECK(spoiled([](UserBoneRecord& r) { r.reserved = 1; }));
   CHECK(spoiled([](UserBoneRecord& r) { r.flags = 0, r.parent = 0; }));
 }
+
+TEST_CASE("user angles: only the wanted bones and the bones that carry them are computed") {
+  const auto bones = puppet::test::quantised_user_bones();
+  const Span<const UserBoneRecord> table = {bones.data(), bones.size()};
+  const auto bit = [](int joint) { return uint32_t{1} << joint; };
+  // The elbow's bone is read in the shoulder bone's frame, which hangs from the trunk.
+  const uint32_t elbow = bit(kv1::ElbowLeft);
+  CHECK(user_bones_computed(table, elbow) == (elbow | bit(kv1::ShoulderLeft)));
+  const uint32_t hand = bit(kv1::HandRight);
+  CHECK(user_bones_computed(table, hand) ==
+        (hand | bit(kv1::WristRight) | bit(kv1::ElbowRight) | bit(kv1::ShoulderRight)));
+  CHECK(user_bones_computed(table, 0) == 0);
+  CHECK(user_bones_computed(table, ~uint32_t{0}) == kEveryUserBone);
+  CHECK(user_bone_of_channel(0) == 0);
+  CHECK(user_bone_of_channel(user_bone_first_channel(kv1::ElbowLeft) + 2) == elbow);
+
+  // On random poses the computed bones' channels are the full job's, bit for bit, and the
+  // others read 0.
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 200; ++i) {
+    const auto frame = puppet::test::to_mm(random_pose(rng, 1.5, 0.6));
+    const auto all = run(frame);
+    const uint32_t wanted = static_cast<uint32_t>(rng() & rng()) & kEveryUserBone;  // a few
+    std::array<angle_q28_t, kUserChannelCount> some;
+    some.fill(77);
+    UserAnglesJob job;
+    job.positions = {frame.data(), frame.size()};
+    job.bones = table;
+    job.channels = {some.data(), some.size()};
+    job.wanted_bones = wanted;
+    REQUIRE(job.Run());
+    const uint32_t computed = user_bones_computed(table, wanted);
+    for (size_t c = 0; c < kUserChannelCount; ++c) {
+      const bool root = c < 3;
+      const bool kept = root || (computed & user_bone_of_channel(c)) != 0;
+      INFO("pose " << i << ", channel " << c);
+      CHECK(some[c] == (kept ? all[c] : 0));
+    }
+  }
+}
