@@ -52,7 +52,11 @@ void print_summary(const FitResult& r) {
         s.clip_accuracy());
   }
   for (const std::string& n : r.notes) std::printf("note: %s\n", n.c_str());
-  std::printf("fit took %.2f s\n", r.timings.total_s);
+  const FitTimings& t = r.timings;
+  std::printf(
+      "fit took %.2f s (load %.2f, matching %.2f, regression %.2f, classifier %.2f, "
+      "evaluation %.2f)\n",
+      t.total_s, t.load_s, t.matching_s, t.regression_s, t.classifier_s, t.evaluation_s);
 }
 
 // The model file, checked against the trainer before it is written (export/export_model.h);

@@ -42,6 +42,9 @@ std::vector<std::size_t> shares(const std::map<int, std::vector<Eigen::Index>>& 
   return share;
 }
 
+// Points per matrix product of the assignment step (centres x 1024 doubles at most).
+constexpr Eigen::Index kAssignBlock = 1024;
+
 }  // namespace
 
 Eigen::MatrixXd kmeans_centres(const Eigen::MatrixXd& x, std::size_t k, unsigned seed,
@@ -57,11 +60,9 @@ Eigen::MatrixXd kmeans_centres(const Eigen::MatrixXd& x, std::size_t k, unsigned
   Eigen::Index pick = static_cast<Eigen::Index>(uniform(rng) * static_cast<double>(n));
   for (Eigen::Index c = 0; c < kk; ++c) {
     centres.row(c) = x.row(pick);
-    double total = 0;
-    for (Eigen::Index r = 0; r < n; ++r) {
-      nearest(r) = std::min(nearest(r), (x.row(r) - centres.row(c)).squaredNorm());
-      total += nearest(r);
-    }
+    // Column by column over x (it is column-major), not point by point.
+    nearest = nearest.cwiseMin((x.rowwise() - centres.row(c)).rowwise().squaredNorm());
+    const double total = nearest.sum();
     if (total <= 0) {
       centres.conservativeResize(c + 1, x.cols());
       return centres;
@@ -77,13 +78,24 @@ Eigen::MatrixXd kmeans_centres(const Eigen::MatrixXd& x, std::size_t k, unsigned
     }
   }
   std::vector<Eigen::Index> owner(static_cast<std::size_t>(n), 0);
+  const Eigen::MatrixXd x_t = x.transpose();  // one point per column
   for (int it = 0; it < iterations; ++it) {
     bool changed = false;
-    for (Eigen::Index r = 0; r < n; ++r) {
-      Eigen::Index best = 0;
-      (centres.rowwise() - x.row(r)).rowwise().squaredNorm().minCoeff(&best);
-      if (owner[static_cast<std::size_t>(r)] != best || it == 0) changed = true;
-      owner[static_cast<std::size_t>(r)] = best;
+    // |x - c|^2 = |x|^2 - 2 x.c + |c|^2, and |x|^2 is the same for every centre: the nearest
+    // centre of each point from a matrix product (column r: point r against every centre),
+    // a block of points at a time to bound the memory.
+    const Eigen::VectorXd centre_norms = centres.rowwise().squaredNorm();
+    for (Eigen::Index first = 0; first < n; first += kAssignBlock) {
+      const Eigen::Index count = std::min(kAssignBlock, n - first);
+      Eigen::MatrixXd score = -2.0 * (centres * x_t.middleCols(first, count));
+      score.colwise() += centre_norms;
+      for (Eigen::Index i = 0; i < count; ++i) {
+        Eigen::Index best = 0;
+        score.col(i).minCoeff(&best);
+        const auto r = static_cast<std::size_t>(first + i);
+        if (owner[r] != best || it == 0) changed = true;
+        owner[r] = best;
+      }
     }
     if (!changed) break;
     Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(kk, x.cols());
