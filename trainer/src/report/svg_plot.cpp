@@ -25,6 +25,13 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return ticks;
 }
 
+std::string svg_open(double width, double height, int font_size) {
+  const std::string w = fixed(width, 0), h = fixed(height, 0);
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h +
+         "\" viewBox=\"0 0 " + w + " " + h + "\" font-family=\"sans-serif\" font-size=\"" +
+         std::to_string(font_size) + "\">\n";
+}
+
 namespace {
 
 struct Range {
@@ -71,9 +78,7 @@ std::string render_svg(const Plot& plot) {
   auto px = [&](double x) { return left + (x - rx.lo) / (rx.hi - rx.lo) * w; };
   auto py = [&](double y) { return top + h - (y - ry.lo) / (ry.hi - ry.lo) * h; };
 
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-                    std::to_string(plot.width) + "\" height=\"" + std::to_string(plot.height) +
-                    "\" font-family=\"sans-serif\" font-size=\"10\">\n";
+  std::string svg = svg_open(plot.width, plot.height);
   svg += "<text x=\"" + num(left) + "\" y=\"14\" font-size=\"12\">" + html_escape(plot.title) +
          "</text>\n";
   svg += "<rect x=\"" + num(left) + "\" y=\"" + num(top) + "\" width=\"" + num(w) + "\" height=\"" +

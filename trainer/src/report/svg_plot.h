@@ -24,6 +24,10 @@ struct Plot {
 // Non-finite values are skipped; an empty plot still renders its frame and title.
 std::string render_svg(const Plot& plot);
 
+// The opening tag of every SVG the report draws: its size in px, a viewBox of the same size
+// (so a page can scale it), the report's font.
+std::string svg_open(double width, double height, int font_size = 10);
+
 // "Nice" tick positions covering [lo, hi]: about `target` of them, at 1, 2 or 5 x 10^k.
 std::vector<double> nice_ticks(double lo, double hi, int target);
 
