@@ -4,6 +4,12 @@ puppet_add_test(test_user_frames_realdata SOURCES test_user_frames_realdata.cpp 
 puppet_add_test(test_match_algorithms SOURCES test_match_algorithms.cpp LIBS puppet_trainer)
 puppet_add_test(test_match_synthetic SOURCES test_match_synthetic.cpp match_fixtures.cpp match_checks.cpp synthetic_rigs.cpp LIBS puppet_trainer)
 puppet_add_test(test_match_realdata SOURCES test_match_realdata.cpp match_fixtures.cpp match_checks.cpp LIBS puppet_trainer REALDATA)
+# The match picture read back as XML; the reader is shared with the CLI tests.
+add_library(puppet_svg_structure STATIC svg_structure.cpp)
+target_include_directories(puppet_svg_structure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(puppet_svg_structure PRIVATE puppet_desktop_options)
+puppet_add_test(test_match_picture SOURCES test_match_picture.cpp match_fixtures.cpp synthetic_rigs.cpp LIBS puppet_trainer puppet_svg_structure)
+puppet_add_test(test_match_picture_realdata SOURCES test_match_picture_realdata.cpp match_fixtures.cpp LIBS puppet_trainer puppet_svg_structure REALDATA)
 add_executable(bench_matching bench_matching.cpp)
 target_link_libraries(bench_matching PRIVATE puppet_trainer puppet_desktop_options)
 puppet_add_test(test_fit_user_angles SOURCES test_fit_user_angles.cpp fit_fixtures.cpp LIBS puppet_trainer)
