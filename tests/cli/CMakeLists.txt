@@ -15,3 +15,7 @@ add_dependencies(test_cli_run puppet-run)
 puppet_add_test(test_cli_run_realdata SOURCES test_cli_run_realdata.cpp cli_runner.cpp
                 LIBS puppet_training_fixtures REALDATA)
 add_dependencies(test_cli_run_realdata puppet-train puppet-run)
+# puppet-train match on the tiny project's critter: --svg beside the table, and refused paths.
+puppet_add_test(test_cli_match SOURCES test_cli_match.cpp cli_runner.cpp
+                LIBS puppet_training_fixtures puppet_svg_structure nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_match puppet-train)

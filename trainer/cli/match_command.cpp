@@ -1,8 +1,10 @@
 // puppet-train match --user U --character C: which character joint each user joint drives
 // (docs/matching.md). U is kinect-v1, kinect-v2 or a mocap skeleton file; C a character
 // file. Options from a project's [matching] and [character] sections when --project is
-// given; command-line options override them.
+// given; command-line options override them. --svg FILE also draws the match
+// (report/match_picture.h), written atomically before anything is printed.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,6 +14,7 @@
 
 #include "command.h"
 #include "core/error.h"
+#include "core/files.h"
 #include "inputs/inputs.h"
 #include "matching/auto_weights.h"
 #include "matching/match_report.h"
@@ -19,6 +22,7 @@
 #include "matching/project_options.h"
 #include "model/joint_sets.h"
 #include "project/project.h"
+#include "report/match_picture.h"
 #include "skeleton/body_frame.h"
 #include "skeleton/canonical_user.h"
 #include "training/project_matching.h"
@@ -29,7 +33,7 @@ namespace {
 
 struct MatchArgs {
   std::string user = "kinect-v1", character, project;
-  std::string method, weights;
+  std::string method, weights, svg;
   bool json = false;
   std::vector<std::string> pins, forbid, exclude;
   std::optional<double> min_similarity, scale;
@@ -123,6 +127,11 @@ int run_match(MatchArgs a) {
   const MatchResult& result = match.result;
   options = match.options;
   const std::string& why = match.weights_why;
+  if (!a.svg.empty()) {
+    MatchPictureOptions picture;
+    picture.title = a.user + " → " + std::filesystem::path(a.character).filename().string();
+    formats::write_file_atomic(a.svg, match_picture_svg(user_rig, char_rig, result, picture));
+  }
   if (a.json) {
     std::cout << to_json(user_rig, char_rig, result).dump(2) << "\n";
     return 0;
@@ -158,6 +167,8 @@ void add_match(CLI::App& app, int& exit_code) {
   sub->add_option("--method", args->method, "paper | default")
       ->check(CLI::IsMember({"paper", "default"}));
   sub->add_flag("--json", args->json, "Print the match as a JSON array");
+  sub->add_option("--svg", args->svg,
+                  "Also draw the two skeletons and the matched pairs into this SVG file");
   sub->add_option("--pin", args->pins, "Force a pair USER=CHARACTER (repeatable)");
   sub->add_option("--forbid", args->forbid, "Never make the pair USER=CHARACTER (repeatable)");
   sub->add_option("--min-similarity", args->min_similarity,
