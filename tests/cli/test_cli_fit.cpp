@@ -39,7 +39,25 @@ TEST_CASE("puppet-train fit writes the summary and the report") {
   for (const auto& c : report["regression"]["channels"]) ear = ear || c["channel"] == "EarL.x";
   CHECK(ear);
   CHECK(report["classifier"]["support_vectors"].get<int>() > 0);
-  CHECK_THAT(slurp(tiny.dir + "/report/report.html"), Catch::Contains("EarL.x"));
+  const std::string html = slurp(tiny.dir + "/report/report.html");
+  CHECK_THAT(html, Catch::Contains("EarL.x"));
+  // The match picture beside the matching table: one curve per matched pair of report.json.
+  const auto div = html.find("<div class=\"match\">");
+  REQUIRE(div != std::string::npos);
+  const auto table_end = html.find("</table>", div), svg = html.find("<svg", div);
+  const auto pairs = html.find("<g class=\"pairs\"", div), pairs_end = html.find("</g>", pairs);
+  REQUIRE(pairs_end != std::string::npos);
+  CHECK(table_end < svg);
+  CHECK(svg < pairs);
+  CHECK(html.find("</svg>", pairs) < html.find("</div>", pairs));
+  std::size_t curves = 0;
+  for (auto at = html.find("<path ", pairs); at < pairs_end; at = html.find("<path ", at + 1)) {
+    ++curves;
+  }
+  std::size_t matched = 0;
+  for (const auto& p : report["matching"]["pairs"]) matched += !p["character"].is_null();
+  CHECK(matched >= 4);
+  CHECK(curves == matched);
 }
 
 TEST_CASE("puppet-train eval prints the accuracy beside the baselines") {

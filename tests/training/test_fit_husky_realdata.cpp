@@ -12,6 +12,7 @@
 #include "husky_project.h"
 #include "project/project.h"
 #include "report/fit_report.h"
+#include "report/match_picture.h"
 #include "test_paths.h"
 #include "training/fit_project.h"
 
@@ -87,6 +88,12 @@ TEST_CASE("fit on the real Husky project: matching, ear regressions, classifier,
   CHECK_THAT(html, Catch::Contains("<svg") && Catch::Contains("Ear1.L.x") &&
                        Catch::Contains("Confusion matrix"));
   CHECK(html.find("<script") == std::string::npos);
+  // The match picture, as `match --svg` draws it, beside the matching table.
+  CHECK_THAT(html,
+             Catch::Contains("</table>\n" +
+                             trainer::match_picture_svg(fit.matching.user, fit.matching.character,
+                                                        fit.matching.result) +
+                             "</div>"));
   const nlohmann::json json = nlohmann::json::parse(slurp(dir + "/report/report.json"));
   CHECK(json["classifier"]["support_vectors"] == k.cost.support_vectors);
   CHECK(json["classifier"]["evaluation"]["classifier"]["clip_accuracy"] == s.clip_accuracy());

@@ -7,6 +7,7 @@
 #include "model/joint_sets.h"
 #include "report/fit_report.h"
 #include "report/html.h"
+#include "report/match_picture.h"
 #include "report/svg_plot.h"
 
 namespace puppet::trainer {
@@ -19,7 +20,9 @@ const char* kStyle =
     "body{font-family:sans-serif;max-width:1100px;margin:1em auto;color:#222}"
     "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ccc;padding:2px 6px;"
     "font-size:13px;text-align:right}th{background:#f2f2f2}td:first-child{text-align:left}"
-    ".plots{display:flex;flex-wrap:wrap;gap:8px}.note{color:#555;font-size:13px}";
+    ".plots{display:flex;flex-wrap:wrap;gap:8px}.note{color:#555;font-size:13px}"
+    ".match{display:flex;flex-wrap:wrap;gap:12px;align-items:flex-start}"
+    ".match>svg{flex:1 1 600px;max-width:100%;height:auto}";
 
 std::string list_items(const std::vector<std::string>& items) {
   if (items.empty()) return "";
@@ -51,8 +54,11 @@ std::string matching_section(const ProjectMatch& m) {
       (m.weights_why.empty() ? "" : " (" + html_escape(m.weights_why) + ")") +
       ". User pose: " + html_escape(m.user.pose) +
       "; character pose: " + html_escape(m.character.pose) + ".</p>\n";
-  out += html_table({"user joint", "character joint", "similarity", "K_ori", "K_bet", "K_per", ""},
-                    rows);
+  // The picture of the same match beside the table (below it on a narrow page).
+  out += "<div class=\"match\">\n" +
+         html_table({"user joint", "character joint", "similarity", "K_ori", "K_bet", "K_per", ""},
+                    rows) +
+         match_picture_svg(m.user, m.character, m.result) + "</div>\n";
   if (!unmatched.empty()) {
     out += "<p class=\"note\">Character joints no user joint drives: " + html_escape(unmatched) +
            "</p>\n";
