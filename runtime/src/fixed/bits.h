@@ -8,11 +8,13 @@
 
 #include <stdint.h>
 
+#include "fixed/target.h"
+
 namespace puppet::rt {
 
 // Count of leading zero bits; 32 for 0. Written out because __builtin_clz becomes a
-// libgcc call (__clzsi2) on Cortex-M0.
-constexpr int clz32(uint32_t v) {
+// libgcc call (__clzsi2) on Cortex-M0; clz32 below uses the instruction where there is one.
+constexpr int clz32_portable(uint32_t v) {
   if (v == 0) return 32;
   int n = 0;
   if (v < (1u << 16)) n += 16, v <<= 16;
@@ -21,6 +23,14 @@ constexpr int clz32(uint32_t v) {
   if (v < (1u << 30)) n += 2, v <<= 2;
   if (v < (1u << 31)) n += 1;
   return n;
+}
+
+constexpr int clz32(uint32_t v) {
+#if PUPPET_RT_HARDWARE_DIVIDE_AND_CLZ
+  return v == 0 ? 32 : __builtin_clz(v);
+#else
+  return clz32_portable(v);
+#endif
 }
 
 constexpr int clz64(uint64_t v) {

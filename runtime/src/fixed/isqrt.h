@@ -1,5 +1,6 @@
 // Integer square roots, exact, by the binary digit-by-digit method: no multiply, no
-// divide, a fixed number of steps (16 or 32), the same bits on every target.
+// divide, one step per two bits of the argument (at most 16 or 32), the same bits on every
+// target.
 #pragma once
 
 #include <stdint.h>

@@ -18,9 +18,9 @@ struct QuotientRemainder {
   bool saturated;
 };
 
-// floor(num / den) and its remainder, for a quotient below 2^32.
-QuotientRemainder divide_with_remainder(uint64_t num, uint32_t den) {
-  if (den == 0 || (num >> 32) >= den) return {UINT32_MAX, 0, true};
+// floor(num / den) and its remainder, for a quotient below 2^32 and den > 0, from
+// multiplies only.
+QuotientRemainder divide_by_multiplies(uint64_t num, uint32_t den) {
   const int shift = clz32(den);
   const uint32_t r = reciprocal_normalized(den << shift);  // r <= 2^(63+shift) / den
   // num * r / 2^(63-shift) <= num / den, so the estimate never overshoots; r is short of
@@ -34,7 +34,23 @@ QuotientRemainder divide_with_remainder(uint64_t num, uint32_t den) {
   return {quotient, remainder, false};
 }
 
+// floor(num / den) and its remainder, or saturated when the quotient needs more than 32 bits.
+QuotientRemainder divide_with_remainder(uint64_t num, uint32_t den) {
+  if (den == 0 || (num >> 32) >= den) return {UINT32_MAX, 0, true};
+#if PUPPET_RT_HARDWARE_DIVIDE_AND_CLZ
+  const uint64_t quotient = num / den;  // one instruction here, exact like the other path
+  return {quotient, num - quotient * den, false};
+#else
+  return divide_by_multiplies(num, den);
+#endif
+}
+
 }  // namespace
+
+uint32_t divide_floor_by_multiplies(uint64_t num, uint32_t den) {
+  if (den == 0 || (num >> 32) >= den) return UINT32_MAX;
+  return static_cast<uint32_t>(divide_by_multiplies(num, den).quotient);
+}
 
 uint32_t reciprocal_normalized(uint32_t m) {
   // y approximates 2^32 / m in u2.31; each Newton step y += y * (1 - m * y) squares the

@@ -1,8 +1,9 @@
 // Reciprocal and division without a divide instruction. Cortex-M0 has none: `/` on 64
 // bits becomes __aeabi_uldivmod, a long data-dependent loop in libgcc. These use Newton's
 // iteration (multiplies only) and then one exact integer correction, so every result is
-// the exact floor or the correctly rounded quotient, identical on every target. The
-// runtime uses no integer division at all.
+// the exact floor or the correctly rounded quotient, identical on every target. Where the
+// target divides 64 bits in one instruction (fixed/target.h) the quotients come from it,
+// the same bits. The runtime writes no other integer division.
 #pragma once
 
 #include <stdint.h>
@@ -18,6 +19,10 @@ uint32_t reciprocal_normalized(uint32_t m);
 // floor(num / den), saturated to UINT32_MAX when the quotient needs more than 32 bits or
 // den is 0.
 uint32_t divide_floor(uint64_t num, uint32_t den);
+
+// divide_floor by Newton's reciprocal and a correction, whatever the target: the path of
+// targets without a divide instruction, for the tests to check on any host.
+uint32_t divide_floor_by_multiplies(uint64_t num, uint32_t den);
 
 // num / den rounded to the nearest integer (halves up), saturated like divide_floor.
 uint32_t divide_rounded(uint64_t num, uint32_t den);

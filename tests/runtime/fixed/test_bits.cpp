@@ -35,6 +35,7 @@ std::vector<int64_t> edge_values64() {
 
 // The helpers are constexpr: the compiler evaluates them too.
 static_assert(clz32(0) == 32 && clz32(1) == 31 && clz32(0x80000000u) == 0);
+static_assert(clz32_portable(0) == 32 && clz32_portable(1) == 31);
 static_assert(clz64(0) == 64 && clz64(uint64_t{1} << 40) == 23);
 static_assert(shift_right_floor(int32_t{-1}, 31) == -1 && shift_right_floor(int32_t{-5}, 1) == -3);
 static_assert(shift_right_round(int64_t{-3}, 1) == -1 && shift_right_round(int64_t{3}, 1) == 2);
@@ -47,13 +48,18 @@ TEST_CASE("clz32 and clz64 count leading zeros of every bit pattern width") {
     const uint64_t p = uint64_t{1} << b;
     for (uint64_t v : {p, p | (p >> 1), p | 1u, (p << 1) - 1}) {
       REQUIRE(clz64(v) == reference_clz(v, 64));
-      if (v <= UINT32_MAX) REQUIRE(clz32(static_cast<uint32_t>(v)) == reference_clz(v, 32));
+      if (v <= UINT32_MAX) {
+        REQUIRE(clz32(static_cast<uint32_t>(v)) == reference_clz(v, 32));
+        REQUIRE(clz32_portable(static_cast<uint32_t>(v)) == reference_clz(v, 32));
+      }
     }
   }
   for (int i = 0; i < 200000; ++i) {
     const uint64_t v = rng() >> (rng() % 64);
     REQUIRE(clz64(v) == reference_clz(v, 64));
     REQUIRE(clz32(static_cast<uint32_t>(v)) == reference_clz(static_cast<uint32_t>(v), 32));
+    REQUIRE(clz32_portable(static_cast<uint32_t>(v)) ==
+            reference_clz(static_cast<uint32_t>(v), 32));
   }
   REQUIRE(clz64(0) == 64);
 }

@@ -41,11 +41,13 @@ TEST_CASE("divide_floor and divide_rounded equal exact division wherever the quo
     ++cases;
     if (den == 0 || num / den > UINT32_MAX) {
       REQUIRE(divide_floor(num, den) == UINT32_MAX);
+      REQUIRE(divide_floor_by_multiplies(num, den) == UINT32_MAX);
       REQUIRE(divide_rounded(num, den) == UINT32_MAX);
       return;
     }
     const uint64_t q = num / den, rem = num % den;
     REQUIRE(divide_floor(num, den) == q);
+    REQUIRE(divide_floor_by_multiplies(num, den) == q);  // the path of targets without div
     const uint64_t rounded = q + (2 * rem >= den ? 1 : 0);
     REQUIRE(divide_rounded(num, den) == (rounded > UINT32_MAX ? UINT32_MAX : rounded));
   };
