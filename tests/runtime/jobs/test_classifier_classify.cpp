@@ -2,13 +2,17 @@
 // (trainer/src/classify/quantise_classifier.h) against TrainedClassifier::predict, which
 // repeats libsvm's svm_predict: classifiers trained on synthetic visitors with every kernel
 // and reduction, the records' rounding, svm_predict's tie rule, and Validate's refusals.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "classify/classifier.h"
 #include "classify/model_cost.h"
 #include "classify_fixtures.h"
+#include "fixed/exp.h"
+#include "jobs/classify_stages.h"
 #include "test_classifier_support.h"
 
 using namespace puppet;
@@ -262,4 +266,47 @@ TEST_CASE("classify: Validate refuses malformed models and short spans") {
   job.features.size = rt::kFeatureCount;
   job.winner = nullptr;
   CHECK_FALSE(job.Validate());
+}
+
+// kernel_values takes an unclamped sum when every input lies within +-2^30; elsewhere each
+// difference is clamped and the sum saturates. Both must be the exact formula of
+// classify_job.h: here with 128-bit integers, on inputs of both kinds.
+TEST_CASE("classify: the RBF kernel is the exact formula, inside and outside +-2^30") {
+  const TrainedClassifier c = train(KernelKind::Rbf, ReductionKind::Pca, 6);
+  const QuantisedClassifier q = trainer::quantise_classifier(c);
+  const rt::ClassifierModel model = q.view();
+  const rt::ClassifierHeader& h = *model.header;
+  REQUIRE(h.sv_shift >= 9);  // the trainer's support vectors take the unclamped sum
+  __extension__ typedef unsigned __int128 U128;
+  const auto expected = [&](const std::vector<int32_t>& y, std::size_t v) {
+    U128 d2 = 0;
+    for (std::size_t d = 0; d < h.dims; ++d) {
+      const int64_t sv =
+          int64_t{model.support_vectors[v * h.dims + d]} *
+          (int64_t{1} << (rt::kSvmInputFracBits - h.sv_shift));  // below 2^40
+      const int64_t diff = std::clamp<int64_t>(y[d] - sv, -int64_t{INT32_MAX}, INT32_MAX);
+      d2 += static_cast<U128>(diff * diff);
+    }
+    if (d2 > UINT64_MAX) d2 = UINT64_MAX;
+    const int shift = h.gamma_shift + 2 * rt::kSvmInputFracBits - 16;
+    const U128 product = d2 * h.gamma_mantissa;  // below 2^96
+    const U128 rounded = (product + (U128{1} << (shift - 1))) >> shift;
+    const int32_t argument = rounded >= INT32_MAX ? INT32_MAX : static_cast<int32_t>(rounded);
+    return rt::exp_neg_q16_16(argument);
+  };
+  std::mt19937_64 rng(91);
+  std::vector<int32_t> y(h.dims), kernel(h.support_vectors);
+  long long compared = 0;
+  for (int i = 0; i < 400; ++i) {
+    // Near the support vectors (as frames are), then anywhere in int32.
+    const int bits = i < 200 ? 26 : 32;
+    for (int32_t& value : y) value = static_cast<int32_t>(rng()) >> (32 - bits);
+    if (i == 399) y[0] = INT32_MIN, y[1] = (1 << 30);  // the clamp itself
+    rt::kernel_values(model, y.data(), kernel.data());
+    for (std::size_t v = 0; v < h.support_vectors; ++v, ++compared) {
+      INFO("input " << i << ", support vector " << v);
+      REQUIRE(kernel[v] == expected(y, v));
+    }
+  }
+  std::printf("[measured] kernel values equal to the 128-bit formula: %lld\n", compared);
 }
