@@ -9,8 +9,11 @@ target_compile_options(puppet_runtime_warnings INTERFACE -Wconversion -Wsign-con
 
 add_library(puppet_sanitizers INTERFACE)
 if(PUPPET_SANITIZE)
+  # -g1 after the build type's -g: line tables are all a sanitizer's report reads (file:line
+  # in every frame), and full debug info made the heavy Eigen translation units take 40%
+  # longer to compile in CI. Configure without PUPPET_SANITIZE to debug with full info.
   target_compile_options(puppet_sanitizers INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::regex, std::function)
   # once ASan instruments it; the plain build keeps the warning.
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -54,6 +54,10 @@ include(cli/sources.cmake OPTIONAL)
 target_link_libraries(puppet-run PRIVATE puppet_driver_io puppet_formats puppet_runtime
                                          CLI11::CLI11 puppet_desktop_options)
 target_compile_definitions(puppet-run PRIVATE PUPPET_VERSION="${PROJECT_VERSION}")
+# Its files parse arguments and call the libraries, where the work is done. CLI11 is
+# header-only, so each file compiles its parser code again: -O1 (after the build type's -O2)
+# cuts that by a third and costs no run time that matters.
+target_compile_options(puppet-run PRIVATE -O1)
 
 add_executable(puppet-bench-depth bench/bench_depth_assembly.cpp)
 target_link_libraries(puppet-bench-depth PRIVATE puppet_kinect puppet_desktop_options)

@@ -11,6 +11,11 @@ get_filename_component(PUPPET_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/d
 set(PUPPET_FIXTURES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 
 add_library(puppet_test_main STATIC support/test_main.cpp support/test_paths.cpp)
+# Catch2's runner (CATCH_CONFIG_RUNNER, and the small main around it): code the sanitizers
+# need not watch and no test's speed depends on. Built instrumented at -O2 it took two
+# minutes of CI, longer than any other file; this way about ten seconds.
+set_source_files_properties(support/test_main.cpp PROPERTIES COMPILE_OPTIONS
+  "-O0;-g0;-fno-sanitize=all")
 target_include_directories(puppet_test_main PUBLIC support)
 target_link_libraries(puppet_test_main PUBLIC Catch2::Catch2)
 target_compile_definitions(puppet_test_main PRIVATE

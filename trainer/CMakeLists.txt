@@ -15,3 +15,7 @@ include(cli/sources.cmake OPTIONAL)
 target_link_libraries(puppet-train PRIVATE puppet_trainer CLI11::CLI11 nlohmann_json::nlohmann_json
                                            puppet_desktop_options)
 target_compile_definitions(puppet-train PRIVATE PUPPET_VERSION="${PROJECT_VERSION}")
+# Its files parse arguments and call the libraries, where the work is done. CLI11 is
+# header-only, so each file compiles its parser code again: -O1 (after the build type's -O2)
+# cuts that by a third and costs no run time that matters.
+target_compile_options(puppet-train PRIVATE -O1)
