@@ -69,3 +69,16 @@ TEST_CASE("a bad project exits 1 with the file, line and key, and writes no repo
   CHECK_THAT(r.err, Catch::Contains("bad.toml:8: pair[0].user: file 'nope.rec' does not exist"));
   CHECK(!std::filesystem::exists(tiny.dir + "/report/report.json"));
 }
+
+TEST_CASE("puppet-train fit -o into a missing folder fails before fitting, naming the path") {
+  const test::TinyProject tiny = test::make_tiny_project(test::scratch_dir("cli_fit_nofolder"));
+  formats::write_file_atomic(tiny.dir + "/tiny.toml", tiny.toml);
+  const std::string model = tiny.dir + "/no-such-folder/tiny.puppet";
+  const test::RunResult r =
+      test::run_tool("puppet-train", {"fit", tiny.dir + "/tiny.toml", "-o", model});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code != 0);
+  CHECK_THAT(r.err, Catch::Contains(model) && Catch::Contains("cannot create output"));
+  CHECK_THAT(r.out, !Catch::Contains("classifier:"));  // nothing was fitted
+  CHECK_FALSE(std::filesystem::exists(tiny.dir + "/no-such-folder"));
+}

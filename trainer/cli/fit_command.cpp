@@ -6,6 +6,7 @@
 #include <string>
 
 #include "command.h"
+#include "core/files.h"
 #include "export/export_model.h"
 #include "fit/user_angles.h"
 #include "progress_line.h"
@@ -79,6 +80,7 @@ void write_model(const FitResult& result, const formats::Project& project,
 
 int run_fit(const FitArgs& a) {
   const formats::Project project = formats::read_project(a.project);
+  if (!a.model.empty()) formats::check_writable(a.model);  // before the fit, not after
   FitOptions options;
   // The evaluation is the slow part: run it for a report (its confusion matrices and the
   // accuracy-against-budget table) or when asked.

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "core/error.h"
@@ -45,6 +45,10 @@ AtomicFile::~AtomicFile() {
   if (!committed_) ::unlink(temp_path_.c_str());
 }
 
+void check_writable(const std::string& path) {
+  const AtomicFile probe(path);  // made and, uncommitted, removed again
+}
+
 void AtomicFile::write(std::string_view bytes) {
   if (bytes.empty()) return;
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
@@ -68,8 +72,8 @@ void AtomicFile::commit() {
   std::fclose(file_);
   file_ = nullptr;
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    throw FormatError(Location::whole(path_), std::string("cannot rename into place: ") +
-                                                  std::strerror(errno));
+    throw FormatError(Location::whole(path_),
+                      std::string("cannot rename into place: ") + std::strerror(errno));
   }
   committed_ = true;
 }

@@ -34,6 +34,10 @@ class AtomicFile {
 // Convenience: the whole content at once, atomically.
 void write_file_atomic(const std::string& path, std::string_view bytes);
 
+// Throws what writing `path` would (its folder missing or not writable), and leaves nothing
+// behind: for commands that write their output only after minutes of work.
+void check_writable(const std::string& path);
+
 // Lower-case extension without the dot ("bvh", "glb"); "" when there is none.
 std::string extension_of(const std::string& path);
 
