@@ -1,7 +1,10 @@
 # puppet_runtime_checked: the runtime's own sources compiled again with the desktop
 # sanitizers (when PUPPET_SANITIZE is on), for the tests and fuzzers that must see any read
 # outside a model. The runtime library itself is built freestanding and uninstrumented, so
-# that its symbol check stays meaningful; this copy is never shipped.
+# that its symbol check stays meaningful; this copy is never shipped. It is a set of objects,
+# not a second runtime library: instrumented code needs the sanitizers' runtime, so an
+# archive of it would be a "runtime" that fails the purity rule. Its objects go into
+# puppet_tiny_model, the test support library every checked test links.
 function(puppet_add_runtime_checked)
   if(TARGET puppet_runtime_checked)
     return()
@@ -14,7 +17,7 @@ function(puppet_add_runtime_checked)
     endif()
     list(APPEND sources "${source}")
   endforeach()
-  add_library(puppet_runtime_checked STATIC ${sources})
+  add_library(puppet_runtime_checked OBJECT ${sources})
   target_include_directories(puppet_runtime_checked PUBLIC ${PROJECT_SOURCE_DIR}/runtime/include
                                                            ${PROJECT_SOURCE_DIR}/runtime/src)
   target_link_libraries(puppet_runtime_checked PRIVATE puppet_runtime_warnings)
