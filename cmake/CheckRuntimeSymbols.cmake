@@ -11,6 +11,11 @@ foreach(line ${lines})
   if(sym MATCHES "^(U|memcpy|memset|memmove|__aeabi_(u?idiv|u?idivmod|uldivmod|ldivmod|llsl|llsr|lasr|lmul|memcpy[48]?|memset[48]?|memmove[48]?|memclr[48]?))$")
     continue()
   endif()
+  # Position-independent code on 32-bit ARM (Debian builds PIE by default) refers to the
+  # GOT by name; the linker defines it, no library does.
+  if(sym STREQUAL "_GLOBAL_OFFSET_TABLE_")
+    continue()
+  endif()
   if(sym MATCHES ":$")  # the archive member's header
     continue()
   endif()

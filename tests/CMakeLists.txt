@@ -10,7 +10,8 @@ endif()
 get_filename_component(PUPPET_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 set(PUPPET_FIXTURES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 
-add_library(puppet_test_main STATIC support/test_main.cpp support/test_paths.cpp)
+add_library(puppet_test_main STATIC support/test_main.cpp support/test_paths.cpp
+            support/trials.cpp)
 # Catch2's runner (CATCH_CONFIG_RUNNER, and the small main around it): code the sanitizers
 # need not watch and no test's speed depends on. Built instrumented at -O2 it took two
 # minutes of CI, longer than any other file; this way about ten seconds.
@@ -24,6 +25,14 @@ target_compile_definitions(puppet_test_main PRIVATE
   PUPPET_BINARY_DIR="${PROJECT_BINARY_DIR}")
 if(NOT PUPPET_RUNTIME_ONLY)
   target_link_libraries(puppet_test_main PRIVATE puppet_desktop_options)
+endif()
+
+# Under emulation (a cross build's tests run in qemu-user) the random sweeps run this many
+# times fewer trials; see support/trials.h.
+if(CMAKE_CROSSCOMPILING)
+  set(PUPPET_TEST_TRIALS_DIVISOR 20 CACHE STRING "Random sweeps run 1/N of their trials")
+else()
+  set(PUPPET_TEST_TRIALS_DIVISOR 1 CACHE STRING "Random sweeps run 1/N of their trials")
 endif()
 
 # puppet_add_test(NAME SOURCES a.cpp ... LIBS lib ... [REALDATA] [LABELS l ...])
@@ -43,6 +52,10 @@ function(puppet_add_test name)
   endif()
   add_test(NAME ${name} COMMAND ${name} ${args})
   set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS "${labels}")
+  if(PUPPET_TEST_TRIALS_DIVISOR GREATER 1)
+    set_tests_properties(${name} PROPERTIES
+      ENVIRONMENT "PUPPET_TEST_TRIALS_DIVISOR=${PUPPET_TEST_TRIALS_DIVISOR}")
+  endif()
 endfunction()
 
 if(NOT PUPPET_RUNTIME_ONLY)

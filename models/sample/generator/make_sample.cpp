@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/files.h"
 #include "inputs/inputs.h"
 #include "creature.h"
 #include "performer.h"
@@ -16,6 +17,7 @@ using namespace puppet;
 namespace {
 
 constexpr double kFps = 30;
+constexpr const char* kHeldOut = "p4";
 
 // The performers: different bodies, tempos and habits. p4 is held out: the sample trains on
 // p1-p3 and runs on p4.
@@ -26,6 +28,37 @@ std::vector<sample::Performer> performers() {
   all[2] = {"p3", 1850, 0.85, 165, 12, 2900, 50, 33, 4.0, 0.25};
   all[3] = {"p4", 1660, 0.90, 150, 15, 2450, -80, 44, 3.5, 0.40};
   return all;
+}
+
+// The sample project: Lop's ears follow the hands and its head the lean (paired examples),
+// walking in place makes it walk, standing still is idle, and the raises and leans are a
+// class of their own, driven by the regression. The classes learn from the training
+// performers' labelled segments; the held-out performer is never seen by the fit.
+std::string project_text(const std::vector<std::string>& training) {
+  std::string t =
+      "# The sample project, written by puppet-make-sample: the performer's hands raise Lop's\n"
+      "# ears, their lean tilts its head, and walking in place makes it walk.\n"
+      "format = \"puppet-project\"\nversion = 1\nname = \"Lop, the sample creature\"\n\n"
+      "[user]\njoint_set = \"kinect-v1\"\nmirror = true\n\n"
+      "[character]\nfile = \"lop.glb\"\n\n"
+      "[matching]\npins = [[\"ElbowLeft\", \"Ear1.L\"], [\"ElbowRight\", \"Ear1.R\"]]\n\n"
+      "[[pair]]\nuser = \"pairs/raise.rec\"\ncharacter = \"lop.glb#EarsRaise\"\n\n"
+      "[[pair]]\nuser = \"pairs/lean.rec\"\ncharacter = \"lop.glb#HeadTilt\"\n";
+  const auto examples = [&](std::initializer_list<const char*> segments) {
+    std::string e;
+    for (const std::string& performer : training) {
+      for (const char* segment : segments) {
+        e += "\n[[class.example]]\nfile = \"performers/" + performer + ".rec\"\nsegment = \"" +
+             segment + "\"\n";
+      }
+    }
+    return e;
+  };
+  t += "\n[[class]]\nname = \"idle\"\nidle = true\n" + examples({"idle"});
+  t += "\n[[class]]\nname = \"walk\"\nclip = \"lop.glb#Walk\"\n" + examples({"walk"});
+  t += "\n[[class]]\nname = \"gesture\"\n" +
+       examples({"raise-both", "raise-left", "raise-right", "lean-left", "lean-right"});
+  return t;
 }
 
 void write(const std::string& path, const formats::Recording& r) {
@@ -74,9 +107,14 @@ int main(int argc, char** argv) {
     write(out + "/pairs/raise.rec", raise);
     write(out + "/pairs/lean.rec", lean);
 
+    std::vector<std::string> training;
     for (const sample::Performer& p : performers()) {
       write(out + "/performers/" + p.id + ".rec", sample::perform(p, sample::standard_script(), kFps));
+      if (p.id != kHeldOut) training.push_back(p.id);
     }
+    formats::write_file_atomic(out + "/lop.toml", project_text(training));
+    std::printf("  %s  (trains on %zu performers; %s is held out)\n", (out + "/lop.toml").c_str(),
+                training.size(), kHeldOut);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "puppet-make-sample: %s\n", e.what());
     return 1;

@@ -25,7 +25,7 @@ ClassifierLayout classifier_layout(const ClassifierHeader& h) {
   l.support_vectors = l.classes + sizeof(rt::ClassRecord) * k;
   l.coefficients = l.support_vectors + padded(2 * n * dims);
   l.rho = l.coefficients + padded(2 * (k > 0 ? k - 1 : 0) * n);
-  l.total = l.rho + 4 * class_pairs(k);
+  l.total = l.rho + 4 * uint64_t{class_pairs(h.classes)};
   return l;
 }
 

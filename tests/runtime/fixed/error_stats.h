@@ -6,9 +6,17 @@
 #include <cstdint>
 #include <cstdio>
 #include <initializer_list>
+#include <limits>
 #include <string>
 
 namespace puppet::test {
+
+// The spacing of long double at `magnitude`: how far the double-valued references
+// themselves can be off. x86-64's long double keeps 64 bits; on ARM it is a double (53
+// bits), so a bound that leans on the reference's precision widens by this much there.
+inline long double reference_ulp(long double magnitude) {
+  return std::ldexp(1.0L, std::ilogb(magnitude) - (std::numeric_limits<long double>::digits - 1));
+}
 
 class WorstError {
  public:

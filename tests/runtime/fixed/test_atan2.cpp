@@ -8,6 +8,7 @@
 
 #include "error_stats.h"
 #include "fixed/atan2.h"
+#include "trials.h"
 
 using namespace puppet::rt;
 using namespace puppet::test;
@@ -58,10 +59,10 @@ TEST_CASE("atan2_q28 is within its bound over the whole input range") {
     return static_cast<int32_t>(static_cast<int64_t>(rng() >> 32) - (int64_t{1} << 31)) >>
            (rng() % 32);
   };
-  for (int i = 0; i < 3000000; ++i) check(random32(), random32());
+  for (int i = 0; i < puppet::test::random_trials(3000000); ++i) check(random32(), random32());
   // Just off the axes and diagonals, where the quadrant logic and the CORDIC's first
   // steps decide.
-  for (int i = 0; i < 200000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(200000); ++i) {
     const int32_t big = static_cast<int32_t>(rng() >> 33) | (1 << 30);
     const int32_t small = static_cast<int32_t>(rng() % 5) - 2;
     const int32_t sign = (rng() & 1) ? 1 : -1;

@@ -6,6 +6,7 @@
 #include "exact.h"
 #include "fixed/bits.h"
 #include "fixed/wide.h"
+#include "trials.h"
 
 using namespace puppet::rt;
 using namespace puppet::test;
@@ -54,7 +55,7 @@ TEST_CASE("clz32 and clz64 count leading zeros of every bit pattern width") {
       }
     }
   }
-  for (int i = 0; i < 200000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(200000); ++i) {
     const uint64_t v = rng() >> (rng() % 64);
     REQUIRE(clz64(v) == reference_clz(v, 64));
     REQUIRE(clz32(static_cast<uint32_t>(v)) == reference_clz(static_cast<uint32_t>(v), 32));
@@ -67,7 +68,8 @@ TEST_CASE("clz32 and clz64 count leading zeros of every bit pattern width") {
 TEST_CASE("shift_right_floor and shift_right_round are the exact floor and rounding") {
   std::mt19937_64 rng(2);
   std::vector<int64_t> values = edge_values64();
-  for (int i = 0; i < 100000; ++i) values.push_back(static_cast<int64_t>(rng()) >> (rng() % 63));
+  for (int i = 0; i < puppet::test::random_trials(100000); ++i)
+    values.push_back(static_cast<int64_t>(rng()) >> (rng() % 63));
   for (int64_t x : values) {
     for (int n = 0; n < 64; ++n) {
       REQUIRE(shift_right_floor(x, n) == floor_shift(x, n));
@@ -104,7 +106,7 @@ TEST_CASE("WideSum holds sums of four int32 products exactly") {
     return static_cast<int32_t>(static_cast<int64_t>(rng() >> 32) - (int64_t{1} << 31)) >>
            (rng() % 32);
   };
-  for (int i = 0; i < 300000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(300000); ++i) {
     WideSum sum;
     int128 exact = 0;
     const int terms = 1 + static_cast<int>(rng() % 4);
@@ -136,7 +138,7 @@ TEST_CASE("multiply_wide, its 32-bit halves and the 128-bit shifts match unsigne
   std::mt19937_64 rng(4);
   const uint64_t edges[] = {
       0, 1, 2, UINT64_MAX, UINT64_MAX - 1, uint64_t{1} << 63, 0xFFFFFFFFu, uint64_t{1} << 32};
-  for (int i = 0; i < 300000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(300000); ++i) {
     const uint64_t a = i < 64 ? edges[i % 8] : rng() >> (rng() % 64);
     const uint64_t b = i < 64 ? edges[i / 8] : rng() >> (rng() % 64);
     const U128 p = multiply_wide(a, b);

@@ -8,6 +8,7 @@
 
 #include "error_stats.h"
 #include "fixed/exp.h"
+#include "trials.h"
 
 using namespace puppet::rt;
 using namespace puppet::test;
@@ -38,7 +39,7 @@ TEST_CASE("exp_neg_q16_16 is exactly 0 for large x and exactly 1 for x <= 0") {
     REQUIRE(exp_neg_q16_16(static_cast<int32_t>(x)) == 0);
   REQUIRE(exp_neg_q16_16(INT32_MAX) == 0);
   std::mt19937 rng(51);
-  for (int i = 0; i < 100000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(100000); ++i) {
     REQUIRE(exp_neg_q16_16(-static_cast<int32_t>(rng() >> 1)) == kQ30One);
   }
   REQUIRE(exp_neg_q16_16(0) == kQ30One);

@@ -9,6 +9,7 @@
 #include "error_stats.h"
 #include "exact.h"
 #include "fixed/isqrt.h"
+#include "trials.h"
 
 using namespace puppet::rt;
 using namespace puppet::test;
@@ -44,7 +45,7 @@ TEST_CASE("isqrt32 is the exact floor over the whole uint32 range") {
   }
   for (uint64_t x = 0; x <= UINT32_MAX; x += 4093) check(static_cast<uint32_t>(x));
   std::mt19937 rng(11);
-  for (int i = 0; i < 1000000; ++i) check(rng() >> (rng() % 32));
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) check(rng() >> (rng() % 32));
   check(UINT32_MAX);
   error.print();
   REQUIRE(error.worst() < 1.0);
@@ -58,7 +59,7 @@ TEST_CASE("isqrt64 is the exact floor over the whole uint64 range") {
     error.add(std::sqrt(static_cast<long double>(x)) - r, {static_cast<long long>(x >> 1)});
   };
   std::mt19937_64 rng(12);
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) {
     // A random root of any width and the values around its square.
     const uint64_t r = (rng() >> 32) >> (rng() % 32);
     const uint64_t square = r * r;
@@ -74,7 +75,9 @@ TEST_CASE("isqrt64 is the exact floor over the whole uint64 range") {
   }
   REQUIRE(isqrt64(UINT64_MAX) == UINT32_MAX);
   error.print();
-  REQUIRE(error.worst() < 1.0);
+  // is_floor_root is the exact proof; this is the double-valued view of it. Rounding x to a
+  // long double moves sqrt(x) by up to ulp(x) / (4 sqrt(x)), at most ulp(2^64) / 2^33.
+  REQUIRE(error.worst() < 1.0 + puppet::test::reference_ulp(0x1p64L) / 0x1p33L);
 }
 
 TEST_CASE("isqrt64_rounded rounds to nearest up to (2^32 - 1/2)^2, then saturates") {
@@ -94,7 +97,7 @@ TEST_CASE("isqrt64_rounded rounds to nearest up to (2^32 - 1/2)^2, then saturate
     }
   };
   std::mt19937_64 rng(13);
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) {
     // Around r^2 + r, where the rounding turns.
     const uint64_t r = (rng() >> 32) >> (rng() % 32);
     const uint64_t turn = r * r + r;

@@ -9,6 +9,7 @@
 #include "exact.h"
 #include "fixed/quat.h"
 #include "random_inputs.h"
+#include "trials.h"
 
 using namespace puppet::rt;
 using namespace puppet::test;
@@ -34,7 +35,7 @@ void add_unit_error(WorstError& e, const long double direction[4], QuatQ30 got,
 
 TEST_CASE("quat_multiply is the Hamilton product, each component rounded once") {
   RandomInputs in(71);
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) {
     const QuatQ30 a = {in.any_int32(), in.any_int32(), in.any_int32(), in.any_int32()};
     const QuatQ30 b = {in.any_int32(), in.any_int32(), in.any_int32(), in.any_int32()};
     const QuatQ30 p = quat_multiply(a, b);
@@ -61,7 +62,7 @@ TEST_CASE("quat_multiply is the Hamilton product, each component rounded once") 
 TEST_CASE("quat_multiply of unit quaternions is within 0.5 LSB of the double product") {
   RandomInputs in(72);
   WorstError error("quat_multiply, unit inputs (LSB of q30)");
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) {
     const QuatQ30 a = in.unit_quat(), b = in.unit_quat();
     const QuatQ30 p = quat_multiply(a, b);
     const double s = 1.0 / kQ30One;
@@ -98,9 +99,9 @@ TEST_CASE("quat_normalize is within 1 LSB at every scale; zero gives the identit
     to_array(q, d);
     add_unit_error(error, d, u.q, {q.w, q.x, q.y, q.z});
   };
-  for (int i = 0; i < 1000000; ++i)
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i)
     check({in.any_int32(), in.any_int32(), in.any_int32(), in.any_int32()});
-  for (int i = 0; i < 200000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(200000); ++i) {
     const int bits = 1 + static_cast<int>(in.bits() % 31);
     check({in.int_of_width(bits), in.int_of_width(bits), in.int_of_width(bits),
            in.int_of_width(bits)});
@@ -122,7 +123,7 @@ TEST_CASE("quat_normalize is within 1 LSB at every scale; zero gives the identit
 TEST_CASE("quat_nlerp follows the shorter arc and is within its bound of a double nlerp") {
   RandomInputs in(74);
   WorstError error("quat_nlerp (LSB of q30)");
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) {
     const QuatQ30 a = in.unit_quat(), b = in.unit_quat();
     const q30_t t = static_cast<q30_t>(in.bits() % (kQ30One + 1u));
     const QuatQ30 got = quat_nlerp(a, b, t);

@@ -10,6 +10,7 @@
 #include "error_stats.h"
 #include "exact.h"
 #include "fixed/reciprocal.h"
+#include "trials.h"
 
 using namespace puppet::rt;
 using namespace puppet::test;
@@ -24,7 +25,7 @@ TEST_CASE("reciprocal_normalized is floor((2^63 - 1) / m) over the whole mantiss
   };
   for (uint64_t m = uint64_t{1} << 31; m <= UINT32_MAX; m += 251) check(static_cast<uint32_t>(m));
   std::mt19937 rng(21);
-  for (int i = 0; i < 2000000; ++i) check(rng() | 0x80000000u);
+  for (int i = 0; i < puppet::test::random_trials(2000000); ++i) check(rng() | 0x80000000u);
   for (uint32_t m : {0x80000000u, 0x80000001u, 0x80000002u, 0xAAAAAAAAu, 0xC0000000u, 0xFFFFFFFEu,
                      0xFFFFFFFFu}) {
     check(m);
@@ -51,7 +52,7 @@ TEST_CASE("divide_floor and divide_rounded equal exact division wherever the quo
     const uint64_t rounded = q + (2 * rem >= den ? 1 : 0);
     REQUIRE(divide_rounded(num, den) == (rounded > UINT32_MAX ? UINT32_MAX : rounded));
   };
-  for (int i = 0; i < 3000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(3000000); ++i) {
     const uint32_t den = static_cast<uint32_t>(rng() >> 32) >> (rng() % 32);
     // A quotient of any width up to 32 bits (and some past it), with any remainder.
     const uint64_t q = (rng() >> 31) >> (rng() % 34);
@@ -91,7 +92,7 @@ TEST_CASE("divide_q16_16 is the correctly rounded, saturated quotient") {
     return static_cast<int32_t>(static_cast<int64_t>(rng() >> 32) - (int64_t{1} << 31)) >>
            (rng() % 32);
   };
-  for (int i = 0; i < 3000000; ++i) check(random32(), random32());
+  for (int i = 0; i < puppet::test::random_trials(3000000); ++i) check(random32(), random32());
   for (int32_t a = -300; a <= 300; ++a) {
     for (int32_t b = -300; b <= 300; ++b) check(a, b);
   }

@@ -9,6 +9,7 @@
 #include "fixed/quat.h"
 #include "fixed/rotate.h"
 #include "random_inputs.h"
+#include "trials.h"
 
 using namespace puppet::rt;
 using namespace puppet::test;
@@ -29,7 +30,7 @@ void reference_matrix(QuatQ30 q, long double m[3][3]) {
 
 TEST_CASE("quat_to_matrix rounds each entry's exact expression once, for any q") {
   RandomInputs in(80);
-  for (int i = 0; i < 500000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(500000); ++i) {
     const QuatQ30 q = {in.any_int32(), in.any_int32(), in.any_int32(), in.any_int32()};
     const Mat3Q30 m = quat_to_matrix(q);
     const int128 w = q.w, x = q.x, y = q.y, z = q.z, one = int128{1} << 59;
@@ -52,7 +53,7 @@ TEST_CASE("quat_to_matrix and rotate are within their bounds for unit quaternion
   WorstError mm_error("quat_rotate_mm, |v| <= 2^20 mm (mm)");
   WorstError mm_relative("quat_rotate_mm beyond the final rounding (|v| * 2^-30)");
   WorstError q30_error("quat_rotate_q30, unit v (LSB of q30)");
-  for (int i = 0; i < 500000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(500000); ++i) {
     // As the runtime gets them: normalised by quat_normalize.
     const QuatQ30 q = quat_normalize(in.unit_quat()).q;
     const Mat3Q30 m = quat_to_matrix(q);

@@ -7,6 +7,7 @@
 #include "error_stats.h"
 #include "fixed/rotvec.h"
 #include "random_inputs.h"
+#include "trials.h"
 
 using namespace puppet::rt;
 using namespace puppet::test;
@@ -60,7 +61,7 @@ void check_log_map(WorstError& error, QuatQ30 q) {
 TEST_CASE("quat_from_axis_angle is within its bound for unit axes and every angle") {
   RandomInputs in(91);
   WorstError error("quat_from_axis_angle (LSB of q30)");
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) {
     const Vec3Q30 axis = in.unit_vec3();
     const angle_q28_t angle = i < 1000 ? i - 500 : in.any_int32();
     const QuatQ30 q = quat_from_axis_angle(axis, angle);
@@ -81,7 +82,8 @@ TEST_CASE("quat_from_axis_angle is within its bound for unit axes and every angl
 TEST_CASE("quat_from_rotvec (exp map) is within its bound over the whole range") {
   RandomInputs in(92);
   WorstError error("quat_from_rotvec (LSB of q30)");
-  for (int i = 0; i < 1000000; ++i) check_exp_map(error, random_rotvec(in));
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i)
+    check_exp_map(error, random_rotvec(in));
   for (int x = -25; x <= 25; ++x) {
     for (int y = -25; y <= 25; ++y) {
       for (int z = -25; z <= 25; ++z) check_exp_map(error, {x, y, z});
@@ -111,7 +113,7 @@ TEST_CASE("quat_from_rotvec is exactly (1, r / 2) near the zero rotation") {
     REQUIRE(q.z == 2 * r.z);
   };
   int checked = 0;
-  while (checked < 300000) {
+  while (checked < puppet::test::random_trials(300000)) {
     const int bits = 1 + static_cast<int>(in.bits() % 14);
     const RotVecQ28 r = {in.int_of_width(bits), in.int_of_width(bits), in.int_of_width(bits)};
     const double length = std::sqrt(1.0 * r.x * r.x + 1.0 * r.y * r.y + 1.0 * r.z * r.z);
@@ -125,7 +127,7 @@ TEST_CASE("quat_from_rotvec is exactly (1, r / 2) near the zero rotation") {
 TEST_CASE("quat_to_rotvec (log map) is within its bound over the whole range") {
   RandomInputs in(94);
   WorstError error("quat_to_rotvec (LSB of q28)");
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) {
     switch (i % 4) {
       case 0:  // unit quaternions, both hemispheres
         check_log_map(error, in.unit_quat());
@@ -168,7 +170,7 @@ TEST_CASE("quat_to_rotvec (log map) is within its bound over the whole range") {
 TEST_CASE("the log map inverts the exp map") {
   RandomInputs in(95);
   WorstError error("quat_to_rotvec(quat_from_rotvec(r)) - r, |r| < pi - 1e-3 (LSB of q28)");
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) {
     const Vec3Q30 axis = in.unit_vec3();
     const long double angle = std::pow(10.0L, in.uniform(-8, std::log10(M_PI - 1e-3)));
     const RotVecQ28 r = {static_cast<int32_t>(std::lround(axis.x * angle / 4)),

@@ -7,6 +7,7 @@
 
 #include "error_stats.h"
 #include "fixed/sincos.h"
+#include "trials.h"
 
 using namespace puppet::rt;
 using namespace puppet::test;
@@ -24,7 +25,7 @@ TEST_CASE("sincos_q28 is within its bound over the whole angle range") {
   };
   for (int64_t a = INT32_MIN; a <= INT32_MAX; a += 1021) check(static_cast<int32_t>(a));
   std::mt19937 rng(41);
-  for (int i = 0; i < 2000000; ++i) check(static_cast<int32_t>(rng()));
+  for (int i = 0; i < puppet::test::random_trials(2000000); ++i) check(static_cast<int32_t>(rng()));
   for (int k = -10; k <= 10; ++k) {
     const double centre = k * M_PI / 4 * 268435456.0;
     for (int d = -300; d <= 300; ++d) {

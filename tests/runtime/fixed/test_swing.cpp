@@ -9,6 +9,7 @@
 #include "fixed/rotate.h"
 #include "fixed/swing.h"
 #include "random_inputs.h"
+#include "trials.h"
 
 using namespace puppet::rt;
 using namespace puppet::test;
@@ -80,7 +81,7 @@ Vec3Q30 at_angle(RandomInputs& in, Vec3Q30 from, double angle) {
 TEST_CASE("swing_rotvec is within its bounds from the zero angle to the half turn") {
   RandomInputs in(101);
   SwingErrors errors;
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) {
     const Vec3Q30 f = in.unit_vec3();
     switch (i % 3) {
       case 0:
@@ -110,7 +111,7 @@ TEST_CASE("swing_rotvec is within its bounds from the zero angle to the half tur
 
 TEST_CASE("swing_rotvec: same, opposite and zero directions") {
   RandomInputs in(102);
-  for (int i = 0; i < 100000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(100000); ++i) {
     const Vec3Q30 f = in.unit_vec3();
     const Swing same = swing_rotvec(f, f);
     REQUIRE(same.axis_defined);

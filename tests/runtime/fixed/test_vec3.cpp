@@ -9,6 +9,7 @@
 #include "exact.h"
 #include "fixed/vec3.h"
 #include "random_inputs.h"
+#include "trials.h"
 
 using namespace puppet::rt;
 using namespace puppet::test;
@@ -25,7 +26,7 @@ TEST_CASE("dot and cross products are the exact sums, rounded once") {
   RandomInputs in(61);
   WorstError dot_error("dot_q30 vs double, unit inputs (LSB of q30)");
   WorstError cross_error("cross_q30 vs double, unit inputs (LSB of q30)");
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) {
     const Vec3Q30 a = random_vec(in), b = random_vec(in);
     const int128 dot = int128{a.x} * b.x + int128{a.y} * b.y + int128{a.z} * b.z;
     REQUIRE(dot_q30(a, b) == clamp_to_int32(round_shift(dot, 30)));
@@ -36,7 +37,7 @@ TEST_CASE("dot and cross products are the exact sums, rounded once") {
     REQUIRE(c.y == clamp_to_int32(round_shift(int128{a.z} * b.x - int128{a.x} * b.z, 30)));
     REQUIRE(c.z == clamp_to_int32(round_shift(int128{a.x} * b.y - int128{a.y} * b.x, 30)));
   }
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i) {
     const Vec3Q30 a = in.unit_vec3(), b = in.unit_vec3();
     const double ax = a.x, ay = a.y, az = a.z, bx = b.x, by = b.y, bz = b.z;
     const double s = 1.0 / kQ30One;
@@ -72,7 +73,8 @@ TEST_CASE("lengths are correctly rounded for every int32 triple") {
     const uint32_t q30_length = got > INT32_MAX ? INT32_MAX : got;
     REQUIRE(length_q30({x, y, z}) == static_cast<int32_t>(q30_length));
   };
-  for (int i = 0; i < 1000000; ++i) check(in.any_int32(), in.any_int32(), in.any_int32());
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i)
+    check(in.any_int32(), in.any_int32(), in.any_int32());
   for (int32_t x = -20; x <= 20; ++x) {
     for (int32_t y = -20; y <= 20; ++y) {
       for (int32_t z = -20; z <= 20; ++z) check(x, y, z);
@@ -104,9 +106,10 @@ TEST_CASE("normalise is within 1 LSB of the true direction at every scale") {
     error.add(static_cast<double>(ly * scale - u.v.y), {x, y, z});
     error.add(static_cast<double>(lz * scale - u.v.z), {x, y, z});
   };
-  for (int i = 0; i < 1000000; ++i) check(in.any_int32(), in.any_int32(), in.any_int32());
+  for (int i = 0; i < puppet::test::random_trials(1000000); ++i)
+    check(in.any_int32(), in.any_int32(), in.any_int32());
   // The same direction at all widths: scaling up must not invent precision errors.
-  for (int i = 0; i < 200000; ++i) {
+  for (int i = 0; i < puppet::test::random_trials(200000); ++i) {
     const int bits = 1 + static_cast<int>(in.bits() % 31);
     check(in.int_of_width(bits), in.int_of_width(bits), in.int_of_width(bits));
   }

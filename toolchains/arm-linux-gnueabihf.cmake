@@ -1,0 +1,6 @@
+# 32-bit ARM Linux with hardware float ABI (Raspberry Pi OS 32-bit, BeagleBone). Debian
+# packages: g++-arm-linux-gnueabihf, qemu-user (scripts/setup.sh --cross).
+set(PUPPET_TRIPLE arm-linux-gnueabihf)
+set(PUPPET_PROCESSOR armv7l)
+set(PUPPET_QEMU qemu-arm)
+include(${CMAKE_CURRENT_LIST_DIR}/linux-cross.cmake)
