@@ -6,6 +6,12 @@ project(puppet VERSION 0.1.0 LANGUAGES C CXX)
 option(PUPPET_RUNTIME_ONLY "Build only the fixed-point runtime" OFF)
 option(PUPPET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PUPPET_BUILD_TESTS "Build the Catch2 tests" ON)
+# Bare metal (toolchains/cortex-m*.cmake): the runtime and the example firmware; the tests
+# need a hosted C++ library, so they run on the Linux targets and the firmware on QEMU.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(PUPPET_RUNTIME_ONLY ON CACHE BOOL "" FORCE)
+  set(PUPPET_BUILD_TESTS OFF CACHE BOOL "" FORCE)
+endif()
 option(PUPPET_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -24,11 +30,12 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(PuppetCompileOptions)
 
-if(PUPPET_BUILD_TESTS)
-  enable_testing()
+if(PUPPET_BUILD_TESTS OR CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  enable_testing()  # bare metal: ctest runs the firmware under QEMU
 endif()
 
 add_subdirectory(runtime)
+add_subdirectory(toolchains/firmware)
 
 if(NOT PUPPET_RUNTIME_ONLY)
   include(PuppetDependencies)

@@ -2,11 +2,6 @@
 add_library(puppet_warnings INTERFACE)
 target_compile_options(puppet_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Werror)
-# GCC on 32-bit ARM notes an ABI change of GCC 7.1 for some parameter types; notes are not
-# warnings, but they bury the build's real messages.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^arm")
-  target_compile_options(puppet_warnings INTERFACE -Wno-psabi)
-endif()
 # The fixed-point runtime also refuses silent narrowing: a lost bit there is a wrong pose.
 add_library(puppet_runtime_warnings INTERFACE)
 target_link_libraries(puppet_runtime_warnings INTERFACE puppet_warnings)

@@ -33,7 +33,10 @@ add_custom_command(OUTPUT ${PUPPET_RUNTIME_OBJECT}
 set_source_files_properties(${PUPPET_RUNTIME_OBJECT} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
 add_library(puppet_runtime STATIC ${PUPPET_RUNTIME_OBJECT})
 set_target_properties(puppet_runtime PROPERTIES LINKER_LANGUAGE CXX)
-target_include_directories(puppet_runtime PUBLIC include)
+target_include_directories(puppet_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+add_library(puppet::runtime ALIAS puppet_runtime)
+set_target_properties(puppet_runtime PROPERTIES EXPORT_NAME runtime)
 
 if(NOT CMAKE_CROSSCOMPILING OR CMAKE_NM)
   add_custom_command(TARGET puppet_runtime POST_BUILD
@@ -41,3 +44,23 @@ if(NOT CMAKE_CROSSCOMPILING OR CMAKE_NM)
             -P ${PROJECT_SOURCE_DIR}/cmake/CheckRuntimeSymbols.cmake
     COMMENT "Checking that the runtime needs nothing beyond memcpy/memset/memmove")
 endif()
+
+# `cmake --install`: the library, its public headers, a CMake package
+# (find_package(puppet_runtime) gives puppet::runtime) and a pkg-config file.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS puppet_runtime EXPORT puppet_runtime_targets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/puppet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/puppet_runtime)
+install(EXPORT puppet_runtime_targets NAMESPACE puppet:: DESTINATION ${package_dir})
+configure_package_config_file(puppet_runtimeConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/puppet_runtimeConfig.cmake INSTALL_DESTINATION ${package_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/puppet_runtimeConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+configure_file(puppet_runtime.pc.in ${CMAKE_CURRENT_BINARY_DIR}/puppet_runtime.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/puppet_runtimeConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/puppet_runtimeConfigVersion.cmake
+        DESTINATION ${package_dir})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/puppet_runtime.pc
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -4,3 +4,6 @@ set(PUPPET_TRIPLE arm-linux-gnueabihf)
 set(PUPPET_PROCESSOR armv7l)
 set(PUPPET_QEMU qemu-arm)
 include(${CMAKE_CURRENT_LIST_DIR}/linux-cross.cmake)
+# GCC notes an ABI change of GCC 7.1 for some parameter types on 32-bit ARM; notes are not
+# warnings, but they bury the build's real messages.
+set(CMAKE_CXX_FLAGS_INIT -Wno-psabi)

@@ -22,7 +22,9 @@ namespace puppet::drivers::cli {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_interrupt(int) { g_stop = true; }
+extern "C" void on_interrupt(int) {
+  g_stop = true;
+}
 
 struct StreamOptions {
   std::string file;
@@ -37,7 +39,6 @@ std::string hex4(unsigned v) {
   return text;
 }
 
-
 // The motor of the chosen unit, opened; explains why there is none on 1473 / K4W.
 std::unique_ptr<usb::Device> open_motor(KinectSession& session, const kinect::KinectUnit& unit) {
   if (unit.model != kinect::Model::Xbox1414) {
@@ -47,8 +48,9 @@ std::unique_ptr<usb::Device> open_motor(KinectSession& session, const kinect::Ki
                                      "(unverified protocol; see docs/drivers/kinect.md)");
   }
   if (!unit.motor) {
-    throw KinectCliError(kNoDevice, "the Kinect's motor device (045e:02b0) is not on the bus; "
-                                    "is the Kinect's power adapter connected?");
+    throw KinectCliError(kNoDevice,
+                         "the Kinect's motor device (045e:02b0) is not on the bus; "
+                         "is the Kinect's power adapter connected?");
   }
   std::unique_ptr<usb::Device> motor;
   explain_errors([&] { motor = session.bus().open(*unit.motor); });
@@ -88,10 +90,11 @@ void run_info(KinectSession& session) {
     kinect::KinectCamera camera(session.bus().open(unit.camera), unit.model);
     camera.init();
     if (const auto& c = camera.calibration()) {
-      std::printf("calibration: const_shift %u, emitter %.3f cm, reference %.3f cm, "
-                  "pixel %.5f mm\n",
-                  c->const_shift, c->emitter_distance_cm, c->reference_distance_cm,
-                  c->reference_pixel_size_mm);
+      std::printf(
+          "calibration: const_shift %u, emitter %.3f cm, reference %.3f cm, "
+          "pixel %.5f mm\n",
+          c->const_shift, c->emitter_distance_cm, c->reference_distance_cm,
+          c->reference_pixel_size_mm);
     } else {
       std::puts("calibration: not available from the camera");
     }
@@ -141,13 +144,15 @@ void run_stream(KinectSession& session, const StreamOptions& options,
   live.reconnect = options.reconnect;
   live.notice = [](const std::string& m) { std::fprintf(stderr, "puppet-run: %s\n", m.c_str()); };
   std::unique_ptr<kinect::KinectDepthSource> source;
-  explain_errors([&] { source = std::make_unique<kinect::KinectDepthSource>(session.bus(), live); });
+  explain_errors(
+      [&] { source = std::make_unique<kinect::KinectDepthSource>(session.bus(), live); });
 
   io::FramePipeline pipeline(*source);
   std::unique_ptr<io::OscSink> osc;
   if (!options.osc.empty()) {
     osc = std::make_unique<io::OscSink>(options.osc);
-    pipeline.add_depth_sink([&osc](const io::DepthFrame& f) { osc->send(rest_pose(f.host_time_s)); });
+    pipeline.add_depth_sink(
+        [&osc](const io::DepthFrame& f) { osc->send(rest_pose(f.host_time_s)); });
   }
   attach(*source, pipeline);
 
@@ -164,17 +169,17 @@ void run_stream(KinectSession& session, const StreamOptions& options,
   const auto stats = source->stats();
   source->stop();
   finish();  // keep what was recorded, whether the stream ended well or not
-  std::fprintf(stderr,
-               "puppet-run: %llu frames; dropped %llu (incomplete), lost %llu packets, "
-               "%llu reconnects\n",
-               static_cast<unsigned long long>(result.frames),
-               static_cast<unsigned long long>(stats.assembler.frames_dropped +
-                                               stats.dropped_slow_consumer),
-               static_cast<unsigned long long>(stats.assembler.lost),
-               static_cast<unsigned long long>(stats.reconnects));
+  std::fprintf(
+      stderr,
+      "puppet-run: %llu frames; dropped %llu (incomplete), lost %llu packets, "
+      "%llu reconnects\n",
+      static_cast<unsigned long long>(result.frames),
+      static_cast<unsigned long long>(stats.assembler.frames_dropped + stats.dropped_slow_consumer),
+      static_cast<unsigned long long>(stats.assembler.lost),
+      static_cast<unsigned long long>(stats.reconnects));
   if (result.ended && source->disconnected()) {
-    throw KinectCliError(kUnplugged, result.end_reason +
-                                         " (use --reconnect to wait for it and resume)");
+    throw KinectCliError(kUnplugged,
+                         result.end_reason + " (use --reconnect to wait for it and resume)");
   }
   if (result.ended) throw KinectCliError(kError, result.end_reason);
 }
@@ -194,7 +199,8 @@ void run_record(KinectSession& session, const StreamOptions& options) {
         if (!writer) return;
         writer->close();
         std::fprintf(stderr, "puppet-run: wrote %llu frames to %s\n",
-                     static_cast<unsigned long long>(writer->frames_written()), options.file.c_str());
+                     static_cast<unsigned long long>(writer->frames_written()),
+                     options.file.c_str());
       });
 }
 
@@ -263,8 +269,9 @@ void add_kinect(CLI::App& app, int& exit_code) {
   }));
 
   auto led_name = std::make_shared<std::string>();
-  auto* led = kinect->add_subcommand("led", "set the LED: off green red yellow blink-green "
-                                            "blink-red-yellow");
+  auto* led = kinect->add_subcommand("led",
+                                     "set the LED: off green red yellow blink-green "
+                                     "blink-red-yellow");
   led->add_option("MODE", *led_name, "LED mode")->required();
   led->callback(run([led_name](KinectSession& session) {
     kinect::LedMode mode;
@@ -283,7 +290,8 @@ void add_kinect(CLI::App& app, int& exit_code) {
     sub->add_option("--osc", stream->osc, "also stream OSC bundles to HOST:PORT (UDP)");
   };
   auto* record = kinect->add_subcommand("record-depth", "record depth frames to a depth recording");
-  record->add_option("FILE", stream->file, "output file (docs/drivers/depth-recording.md)")->required();
+  record->add_option("FILE", stream->file, "output file (docs/drivers/depth-recording.md)")
+      ->required();
   record->add_option("--frames", stream->frames, "stop after N frames (default: until Ctrl-C)");
   add_stream_flags(record);
   record->callback(run([stream](KinectSession& s) { run_record(s, *stream); }));
@@ -293,11 +301,13 @@ void add_kinect(CLI::App& app, int& exit_code) {
   add_stream_flags(snapshot);
   snapshot->callback(run([stream](KinectSession& s) { run_snapshot(s, *stream); }));
 
-  auto* live = kinect->add_subcommand("stream", "stream depth; with --osc, one OSC bundle per frame");
+  auto* live =
+      kinect->add_subcommand("stream", "stream depth; with --osc, one OSC bundle per frame");
   live->add_option("--frames", stream->frames, "stop after N frames (default: until Ctrl-C)");
   add_stream_flags(live);
   live->callback(run([stream](KinectSession& s) {
-    run_stream(s, *stream, [](kinect::KinectDepthSource&, io::FramePipeline&) {}, [] {});
+    run_stream(
+        s, *stream, [](kinect::KinectDepthSource&, io::FramePipeline&) {}, [] {});
   }));
 }
 

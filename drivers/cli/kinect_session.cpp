@@ -50,7 +50,8 @@ void KinectSession::replug_loop(unsigned /*frames*/) {
   while (!closing_ && bus.devices().size() == 2) {  // camera + motor: still plugged
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  for (int i = 0; i < 50 && !closing_; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  for (int i = 0; i < 50 && !closing_; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   if (!closing_) plug_simulation(bus, 0);
 }
 
@@ -95,7 +96,8 @@ void rethrow_explained(const std::exception_ptr& error) {
       case usb::UsbErrorKind::NoDevice:
         throw KinectCliError(kUnplugged, std::string(e.what()) +
                                              "\nThe Kinect went away (unplugged, or lost power).");
-      default: throw KinectCliError(kError, e.what());
+      default:
+        throw KinectCliError(kError, e.what());
     }
   } catch (const kinect::KinectError& e) {
     throw KinectCliError(kError, e.what());

@@ -14,15 +14,21 @@
 namespace puppet::drivers::cli {
 
 struct KinectOptions {
-  std::string serial;           // --serial: "" = the first Kinect
-  bool simulate = false;        // --simulate: a generated Kinect instead of the USB bus
-  unsigned simulate_unplug = 0; // --simulate-unplug N: pull the simulated cable after N frames,
-                                // plug it back a second later
+  std::string serial;            // --serial: "" = the first Kinect
+  bool simulate = false;         // --simulate: a generated Kinect instead of the USB bus
+  unsigned simulate_unplug = 0;  // --simulate-unplug N: pull the simulated cable after N frames,
+                                 // plug it back a second later
 };
 
 // Exit codes, documented in docs/drivers/kinect.md.
-enum ExitCode : int { kOk = 0, kError = 1, kNoDevice = 3, kNoPermission = 4, kBusy = 5,
-                      kUnplugged = 6 };
+enum ExitCode : int {
+  kOk = 0,
+  kError = 1,
+  kNoDevice = 3,
+  kNoPermission = 4,
+  kBusy = 5,
+  kUnplugged = 6
+};
 
 // Thrown with a message for a person and the exit code that goes with it.
 struct KinectCliError : std::runtime_error {

@@ -10,12 +10,13 @@
 int main(int argc, char** argv) {
   namespace cli = puppet::drivers::cli;
   CLI::App app{"puppet-run: drive a puppet model from a Kinect or a recording"};
-  app.set_version_flag("--version", std::string("puppet-run ") + PUPPET_VERSION +
-                                        " (runtime " + puppet_version_string() + ")");
+  app.set_version_flag("--version", std::string("puppet-run ") + PUPPET_VERSION + " (runtime " +
+                                        puppet_version_string() + ")");
   int exit_code = 0;
   // Subcommands are added here, one line each (see command.h).
   cli::add_kinect(app, exit_code);
   cli::add_check(app, exit_code);
+  cli::add_frames(app, exit_code);
   cli::add_run(app, exit_code);
 
   try {

@@ -26,29 +26,6 @@ struct RunArgs {
   std::string model, recording, out, classes;
 };
 
-void require_kinect_v1(const formats::Recording& r, const std::string& path) {
-  const formats::JointSet& kv1 = formats::kinect_v1();
-  if (r.joints.names != kv1.names) {
-    throw std::runtime_error(path + ": joint set '" + r.joints.name +
-                             "': the runtime takes Kinect v1 frames (20 joints)");
-  }
-  if (r.frames.empty()) throw std::runtime_error(path + ": the recording has no frames");
-}
-
-// The recorded frame each model frame takes (see the file comment).
-std::vector<std::size_t> replay_order(const formats::Recording& r, double rate) {
-  std::vector<std::size_t> order;
-  const double t0 = r.frames.front().time_s, end = r.frames.back().time_s;
-  std::size_t at = 0;
-  for (std::size_t k = 0;; ++k) {
-    const double t = t0 + static_cast<double>(k) / rate;
-    if (t > end + 1e-9) break;
-    while (at + 1 < r.frames.size() && r.frames[at + 1].time_s <= t + 1e-9) ++at;
-    order.push_back(at);
-  }
-  return order;
-}
-
 // Refused before any work: the output format by the extension.
 void require_output_format(const std::string& path) {
   const std::string ext = formats::extension_of(path);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "model/joint_sets.h"
+
 namespace puppet::drivers::cli {
 namespace {
 
@@ -72,6 +74,46 @@ void MotionRecorder::add(const puppet_character_pose& pose) {
                                           : skeleton_.joints[j].offset);
   }
   classes_.push_back(pose.class_index);
+}
+
+void require_kinect_v1(const formats::Recording& r, const std::string& path) {
+  const formats::JointSet& kv1 = formats::kinect_v1();
+  if (r.joints.names != kv1.names) {
+    throw std::runtime_error(path + ": joint set '" + r.joints.name +
+                             "': the runtime takes Kinect v1 frames (20 joints)");
+  }
+  if (r.frames.empty()) throw std::runtime_error(path + ": the recording has no frames");
+}
+
+std::vector<std::size_t> replay_order(const formats::Recording& r, double rate) {
+  std::vector<std::size_t> order;
+  const double t0 = r.frames.front().time_s, end = r.frames.back().time_s;
+  std::size_t at = 0;
+  for (std::size_t k = 0;; ++k) {
+    const double t = t0 + static_cast<double>(k) / rate;
+    if (t > end + 1e-9) break;
+    while (at + 1 < r.frames.size() && r.frames[at + 1].time_s <= t + 1e-9) ++at;
+    order.push_back(at);
+  }
+  return order;
+}
+
+std::string clip_file_bytes(const std::vector<puppet_user_frame>& frames) {
+  std::string bytes;
+  bytes.reserve(frames.size() * kClipFrameBytes);
+  for (const puppet_user_frame& f : frames) {
+    for (std::size_t j = 0; j < PUPPET_USER_JOINTS; ++j) {
+      for (std::size_t c = 0; c < 3; ++c) {
+        const std::uint32_t u = static_cast<std::uint32_t>(f.position_mm[j][c]);
+        for (int b = 0; b < 4; ++b) bytes.push_back(static_cast<char>((u >> (8 * b)) & 0xFF));
+      }
+    }
+    for (std::size_t j = 0; j < PUPPET_USER_JOINTS; ++j)
+      bytes.push_back(static_cast<char>(f.tracking[j]));
+    bytes.push_back(static_cast<char>(f.user_present));
+    bytes.append(3, '\0');
+  }
+  return bytes;
 }
 
 }  // namespace puppet::drivers::cli

@@ -17,6 +17,21 @@ namespace puppet::drivers::cli {
 // any joint is tracked or inferred.
 puppet_user_frame to_runtime_frame(const formats::UserFrame& frame);
 
+// Refuses a recording the runtime cannot take: another joint set than Kinect v1, or no
+// frames. `path` names it in the message.
+void require_kinect_v1(const formats::Recording& r, const std::string& path);
+
+// The recorded frame each model frame takes when a recording is replayed at `rate` (the
+// model's 30 fps): the latest recorded at or before each tick, so a 15 fps dataset repeats
+// frames and a faster one skips them.
+std::vector<std::size_t> replay_order(const formats::Recording& r, double rate);
+
+// The clip file of toolchains/firmware (what the example firmware carries in flash): each
+// frame as 264 bytes, the 60 positions as little-endian int32, then the 20 tracking states,
+// user_present and 3 zero bytes; nothing else.
+constexpr std::size_t kClipFrameBytes = 264;
+std::string clip_file_bytes(const std::vector<puppet_user_frame>& frames);
+
 // The model's character as the data model has it: names, parents, rest offsets (mm) and
 // rotations, end sites.
 formats::Skeleton character_skeleton(const puppet_instance* instance, const std::string& name);

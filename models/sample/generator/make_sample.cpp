@@ -7,8 +7,8 @@
 
 #include "core/error.h"
 #include "core/files.h"
-#include "inputs/inputs.h"
 #include "creature.h"
+#include "inputs/inputs.h"
 #include "performer.h"
 
 namespace fs = std::filesystem;
@@ -85,16 +85,21 @@ int main(int argc, char** argv) {
     pair_actor.id = "pair";
     pair_actor.dropouts_per_s = 0;
     sample::PerformanceTruth raise_truth, lean_truth;
-    const auto raise = sample::perform(
-        pair_actor,
-        {{sample::Act::Idle, 1}, {sample::Act::RaiseBoth, 3}, {sample::Act::RaiseBoth, 2.5},
-         {sample::Act::RaiseBoth, 3.5}, {sample::Act::Idle, 1}},
-        kFps, &raise_truth);
-    const auto lean = sample::perform(
-        pair_actor,
-        {{sample::Act::Idle, 1}, {sample::Act::LeanLeft, 3}, {sample::Act::LeanRight, 3},
-         {sample::Act::LeanLeft, 2.5}, {sample::Act::LeanRight, 2.5}, {sample::Act::Idle, 1}},
-        kFps, &lean_truth);
+    const auto raise = sample::perform(pair_actor,
+                                       {{sample::Act::Idle, 1},
+                                        {sample::Act::RaiseBoth, 3},
+                                        {sample::Act::RaiseBoth, 2.5},
+                                        {sample::Act::RaiseBoth, 3.5},
+                                        {sample::Act::Idle, 1}},
+                                       kFps, &raise_truth);
+    const auto lean = sample::perform(pair_actor,
+                                      {{sample::Act::Idle, 1},
+                                       {sample::Act::LeanLeft, 3},
+                                       {sample::Act::LeanRight, 3},
+                                       {sample::Act::LeanLeft, 2.5},
+                                       {sample::Act::LeanRight, 2.5},
+                                       {sample::Act::Idle, 1}},
+                                      kFps, &lean_truth);
 
     const formats::Skeleton lop = sample::lop_skeleton();
     const std::vector<formats::Motion> clips = {
@@ -109,7 +114,8 @@ int main(int argc, char** argv) {
 
     std::vector<std::string> training;
     for (const sample::Performer& p : performers()) {
-      write(out + "/performers/" + p.id + ".rec", sample::perform(p, sample::standard_script(), kFps));
+      write(out + "/performers/" + p.id + ".rec",
+            sample::perform(p, sample::standard_script(), kFps));
       if (p.id != kHeldOut) training.push_back(p.id);
     }
     formats::write_file_atomic(out + "/lop.toml", project_text(training));

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The embedded proof (CI runs it after scripts/test.sh): the runtime cross-built for every
+# target, its tests run there under emulation, and the same model over the same clip giving
+# the host's fingerprint, bit for bit, on each.
+#
+#   1. the host trains the sample model and cuts a clip from the held-out performer;
+#      puppet-clip-hash prints the host's fingerprint of the model over it;
+#   2. aarch64 and armhf Linux: the runtime, its tests and puppet-clip-hash, run under
+#      qemu-user by ctest, which compares the fingerprint with the host's;
+#   3. Cortex-M4F and Cortex-M0: the example firmware (model and clip in flash), run on QEMU's
+#      mps2-an386 and mps2-an385 boards by ctest, compared the same way;
+#   4. the installed package: a separate project built against the host's and the aarch64
+#      install (CMake and pkg-config), and run on the model.
+# Each comparison has a negative control that flips one output bit and must be caught.
+# Outputs in out/cross/; builds in build-cross/<target>/; the host is build/ (scripts/build.sh).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh --cross
+jobs=$(nproc)
+host=build
+scripts/build.sh  # nothing to do after scripts/test.sh
+out=out/cross
+rm -rf "$out" && mkdir -p "$out"
+step() { printf '\n== cross: %s\n' "$*"; }
+
+step "host: the sample model and a clip of the held-out performer"
+"$host/bin/puppet-make-sample" "$out/sample" >/dev/null
+"$host/bin/puppet-train" fit "$out/sample/lop.toml" -o "$out/lop.puppet" | tail -n 4
+"$host/bin/puppet-run" frames "$out/sample/performers/p4.rec" "$out/clip.bin" --first 300 --count 800
+model=$(realpath "$out/lop.puppet")
+clip=$(realpath "$out/clip.bin")
+line=$("$host/bin/puppet-clip-hash" "$model" "$clip")
+echo "host: $line"
+hash=${line##*hash 0x}
+
+declare -A result
+for target in aarch64-linux-gnu arm-linux-gnueabihf cortex-m4f cortex-m0; do
+  step "$target"
+  dir=build-cross/$target
+  cmake -S . -B "$dir" -DCMAKE_TOOLCHAIN_FILE="toolchains/$target.cmake" -DCMAKE_BUILD_TYPE=Release \
+    -DPUPPET_RUNTIME_ONLY=ON -DPUPPET_FIRMWARE_MODEL="$model" -DPUPPET_FIRMWARE_CLIP="$clip" \
+    -DPUPPET_REFERENCE_HASH="$hash" -DCMAKE_INSTALL_PREFIX="$PWD/$dir/install" >/dev/null
+  cmake --build "$dir" -j"$jobs" >/dev/null
+  (cd "$dir" && ctest --output-on-failure -j"$jobs" | tail -n 3)
+  result[$target]="$(grep -ho 'hash 0x[0-9a-f]*: the same as the host' "$dir"/Testing/Temporary/LastTest.log | head -n 1)"
+done
+
+step "the installed package, used by a separate project"
+cmake --install "$host" --prefix "$PWD/$out/install-host" >/dev/null
+cmake --install build-cross/aarch64-linux-gnu >/dev/null
+cmake -S tests/package/consumer -B "$out/consumer-host" -DCMAKE_PREFIX_PATH="$PWD/$out/install-host" >/dev/null
+cmake --build "$out/consumer-host" >/dev/null
+"$out/consumer-host/consumer" "$model"
+cmake -S tests/package/consumer -B "$out/consumer-aarch64" \
+  -DCMAKE_TOOLCHAIN_FILE="$PWD/toolchains/aarch64-linux-gnu.cmake" \
+  -Dpuppet_runtime_DIR="$PWD/build-cross/aarch64-linux-gnu/install/lib/cmake/puppet_runtime" >/dev/null
+cmake --build "$out/consumer-aarch64" >/dev/null
+qemu-aarch64 -L /usr/aarch64-linux-gnu "$out/consumer-aarch64/consumer" "$model"
+PKG_CONFIG_PATH="$PWD/$out/install-host/lib/pkgconfig" \
+  sh -c 'c++ -std=c++17 tests/package/consumer/consumer.cpp $(pkg-config --cflags --libs puppet_runtime) -o "$0"' \
+  "$out/consumer-pkgconfig"
+"$out/consumer-pkgconfig" "$model" >/dev/null && echo "pkg-config build: runs"
+
+step "every target gave the host's fingerprint 0x$hash"
+for target in "${!result[@]}"; do printf '  %-22s %s\n' "$target" "${result[$target]}"; done
