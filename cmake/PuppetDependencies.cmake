@@ -7,6 +7,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Ceres 2.0 REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # libsvm ships neither a CMake config nor a .pc file: wrap the header and library found.
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)

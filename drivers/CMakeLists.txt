@@ -6,7 +6,6 @@
 #   kinect/  the Kinect v1 protocol on that interface (+ kinect/sim: generated traffic)
 #   io/      frames, sources, sinks (depth recordings, OSC, PNG snapshots)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
 
 add_library(puppet_usb STATIC
@@ -46,7 +45,7 @@ add_library(puppet_driver_io STATIC
   io/osc_sink.cpp
   io/depth_image.cpp
 )
-target_link_libraries(puppet_driver_io PUBLIC puppet_kinect puppet_formats PkgConfig::CAIRO
+target_link_libraries(puppet_driver_io PUBLIC puppet_kinect puppet_formats
                                        PRIVATE puppet_desktop_options)
 
 add_executable(puppet-run cli/main.cpp)

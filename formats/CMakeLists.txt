@@ -1,6 +1,6 @@
 # The file formats both executables speak: the data model (skeleton, motion, user frames,
 # joint sets) and exactly one reader and one writer per format. Standard C++ plus the
-# Debian-packaged field libraries (tinygltf, toml++, nlohmann-json); no Eigen, no Ceres, so
+# Debian-packaged field libraries (tinygltf, toml++, nlohmann-json, cairo for PNG); no Eigen, no Ceres, so
 # puppet-run can link it on a board.
 add_library(puppet_formats STATIC
   src/core/error.cpp
@@ -18,6 +18,6 @@ target_link_libraries(puppet_formats PRIVATE puppet_desktop_options)
 target_link_libraries(puppet_formats PUBLIC puppet_sanitizers)
 
 # Each format adds its own sources (one file per folder, so parallel work doesn't collide).
-foreach(part bvh gltf recording datasets project depth)
+foreach(part bvh gltf recording datasets project depth image)
   include(src/${part}/sources.cmake OPTIONAL)
 endforeach()

@@ -51,15 +51,19 @@ cmake --install build-cross/aarch64-linux-gnu >/dev/null
 cmake -S tests/package/consumer -B "$out/consumer-host" -DCMAKE_PREFIX_PATH="$PWD/$out/install-host" >/dev/null
 cmake --build "$out/consumer-host" >/dev/null
 "$out/consumer-host/consumer" "$model"
+"$out/consumer-host/kiosk_loop" "$model" "$clip" | tail -n 4
 cmake -S tests/package/consumer -B "$out/consumer-aarch64" \
   -DCMAKE_TOOLCHAIN_FILE="$PWD/toolchains/aarch64-linux-gnu.cmake" \
   -Dpuppet_runtime_DIR="$PWD/build-cross/aarch64-linux-gnu/install/lib/cmake/puppet_runtime" >/dev/null
 cmake --build "$out/consumer-aarch64" >/dev/null
 qemu-aarch64 -L /usr/aarch64-linux-gnu "$out/consumer-aarch64/consumer" "$model"
+qemu-aarch64 -L /usr/aarch64-linux-gnu "$out/consumer-aarch64/kiosk_loop" "$model" "$clip" | tail -n 1
 PKG_CONFIG_PATH="$PWD/$out/install-host/lib/pkgconfig" \
   sh -c 'c++ -std=c++17 tests/package/consumer/consumer.cpp $(pkg-config --cflags --libs puppet_runtime) -o "$0"' \
   "$out/consumer-pkgconfig"
 "$out/consumer-pkgconfig" "$model" >/dev/null && echo "pkg-config build: runs"
 
 step "every target gave the host's fingerprint 0x$hash"
-for target in "${!result[@]}"; do printf '  %-22s %s\n' "$target" "${result[$target]}"; done
+for target in aarch64-linux-gnu arm-linux-gnueabihf cortex-m4f cortex-m0; do
+  printf '  %-22s %s\n' "$target" "${result[$target]}"
+done

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# README command 1: set up, build, and run the main job on the project's own sample.
-# Today the pipeline goes as far as making the sample, inspecting it and converting it;
-# everything lands in out/.
+# README command 1: set up, build, and run the main job on the project's own sample: make
+# the creature Lop and its performers, train Lop's model on three performers, run it on the
+# fourth (held out), and draw the result. Everything lands in out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -12,20 +12,26 @@ rm -rf "$out" && mkdir -p "$out"
 
 step() { printf '\n== %s\n' "$*"; }
 
-step "make the sample: the creature Lop, four performers, paired examples"
+step "make the sample: the creature Lop, four performers, paired examples, the project"
 $bin/puppet-make-sample "$out/sample"
 
-step "inspect the creature"
-$bin/puppet-train inspect "$out/sample/lop.glb"
+step "train Lop: matching, the ears' and head's regressions, the classifier, the model"
+$bin/puppet-train fit "$out/sample/lop.toml" -o "$out/lop.puppet" --report "$out/report"
 
-step "convert its walk cycle to BVH (opens in Blender) and back to glTF"
-$bin/puppet-train convert "$out/sample/lop.glb#Walk" "$out/lop-walk.bvh"
-$bin/puppet-train convert "$out/lop-walk.bvh" "$out/lop-walk.gltf"
-$bin/puppet-train inspect "$out/lop-walk.bvh" | head -n 3
+step "run the model on the held-out performer p4 (glTF and BVH open in Blender)"
+$bin/puppet-run "$out/lop.puppet" "$out/sample/performers/p4.rec" --out "$out/lop-p4.glb" \
+  --classes "$out/lop-p4-classes.csv"
+$bin/puppet-run "$out/lop.puppet" "$out/sample/performers/p4.rec" --out "$out/lop-p4.bvh" >/dev/null
 
-step "inspect the held-out performer's recording and convert it to CSV"
-$bin/puppet-train inspect "$out/sample/performers/p4.rec"
-$bin/puppet-train convert "$out/sample/performers/p4.rec" "$out/p4.csv"
+step "draw it: the performer beside Lop, 24 moments of the minute"
+$bin/puppet-train render "$out/sample/performers/p4.rec" "$out/lop-p4.glb" \
+  --classes "$out/lop-p4-classes.csv" --left Ear1.R --right Ear1.L -o "$out/lop-p4.png"
 
-step "done: results in $out/"
-ls -l "$out" "$out/sample"
+step "done: look at these"
+printf '  %-28s %s\n' \
+  "$out/lop-p4.png" "the performer and Lop side by side (the picture)" \
+  "$out/lop-p4.glb" "Lop's motion as glTF (Blender: File > Import > glTF 2.0)" \
+  "$out/lop-p4.bvh" "the same as BVH" \
+  "$out/lop-p4-classes.csv" "the class in force per frame" \
+  "$out/report/report.html" "the training report" \
+  "$out/lop.puppet" "the model the runtime ran ($(stat -c %s "$out/lop.puppet") bytes)"

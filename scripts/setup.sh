@@ -3,6 +3,7 @@
 #   scripts/setup.sh           desktop build: trainer, drivers, tests
 #   scripts/setup.sh --cross   adds the cross toolchains and emulators (issue: toolchains)
 #   scripts/setup.sh --fuzz    adds clang and its fuzzer runtime
+#   scripts/setup.sh --bench   adds valgrind (scripts/bench.sh counts instructions with it)
 # Idempotent and non-interactive; safe to run on every build.
 set -euo pipefail
 
@@ -17,9 +18,11 @@ packages=(
 for arg in "$@"; do
   case "$arg" in
     --cross) packages+=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gcc-arm-none-eabi
-                        libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev qemu-user qemu-system-arm) ;;
+                        libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev qemu-user qemu-system-arm
+                        valgrind) ;;
     --fuzz)  packages+=(clang libclang-rt-14-dev) ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    --bench) packages+=(valgrind) ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done

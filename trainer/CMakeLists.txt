@@ -4,7 +4,8 @@ add_library(puppet_trainer STATIC)
 target_include_directories(puppet_trainer PUBLIC src)
 target_link_libraries(puppet_trainer PUBLIC puppet_formats puppet_runtime Eigen3::Eigen
                                       nlohmann_json::nlohmann_json
-                                      PRIVATE Ceres::ceres LibSVM::svm puppet_desktop_options)
+                                      PRIVATE Ceres::ceres LibSVM::svm PkgConfig::CAIRO
+                                              puppet_desktop_options)
 # One folder per step of the method; each lists its files in sources.cmake.
 foreach(part skeleton matching fit classify training report export)
   include(src/${part}/sources.cmake OPTIONAL)

@@ -25,7 +25,7 @@ int write_frames(const FramesArgs& a) {
   const formats::Recording recording = formats::load_user_frames(a.recording);
   require_kinect_v1(recording, a.recording);
   constexpr double kRate = 30;  // the model's rate, as puppet-run replays
-  const std::vector<std::size_t> order = replay_order(recording, kRate);
+  const std::vector<std::size_t> order = formats::replay_order(recording, kRate);
   if (a.first >= order.size()) {
     throw std::runtime_error(a.recording + ": --first " + std::to_string(a.first) +
                              " is past the last frame (" + std::to_string(order.size()) +

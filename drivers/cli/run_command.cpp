@@ -63,7 +63,7 @@ int run_model(const RunArgs& a) {
   puppet_character_pose pose{};
   pose.rotations_q30 = rotations.data();
   pose.joint_capacity = character.joints();
-  const std::vector<std::size_t> order = replay_order(recording, kRate);
+  const std::vector<std::size_t> order = formats::replay_order(recording, kRate);
   std::chrono::duration<double> stepping{0};
   for (std::size_t f : order) {
     const puppet_user_frame frame = to_runtime_frame(recording.frames[f]);

@@ -85,19 +85,6 @@ void require_kinect_v1(const formats::Recording& r, const std::string& path) {
   if (r.frames.empty()) throw std::runtime_error(path + ": the recording has no frames");
 }
 
-std::vector<std::size_t> replay_order(const formats::Recording& r, double rate) {
-  std::vector<std::size_t> order;
-  const double t0 = r.frames.front().time_s, end = r.frames.back().time_s;
-  std::size_t at = 0;
-  for (std::size_t k = 0;; ++k) {
-    const double t = t0 + static_cast<double>(k) / rate;
-    if (t > end + 1e-9) break;
-    while (at + 1 < r.frames.size() && r.frames[at + 1].time_s <= t + 1e-9) ++at;
-    order.push_back(at);
-  }
-  return order;
-}
-
 std::string clip_file_bytes(const std::vector<puppet_user_frame>& frames) {
   std::string bytes;
   bytes.reserve(frames.size() * kClipFrameBytes);

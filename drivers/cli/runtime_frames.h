@@ -21,11 +21,6 @@ puppet_user_frame to_runtime_frame(const formats::UserFrame& frame);
 // frames. `path` names it in the message.
 void require_kinect_v1(const formats::Recording& r, const std::string& path);
 
-// The recorded frame each model frame takes when a recording is replayed at `rate` (the
-// model's 30 fps): the latest recorded at or before each tick, so a 15 fps dataset repeats
-// frames and a faster one skips them.
-std::vector<std::size_t> replay_order(const formats::Recording& r, double rate);
-
 // The clip file of toolchains/firmware (what the example firmware carries in flash): each
 // frame as 264 bytes, the 60 positions as little-endian int32, then the 20 tracking states,
 // user_present and 3 zero bytes; nothing else.

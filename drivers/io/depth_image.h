@@ -1,5 +1,5 @@
 // A depth frame as a picture a person can look at: millimetres through a colour ramp
-// (near = red/yellow, far = blue), no reading = black, written as PNG with cairo.
+// (near = red/yellow, far = blue), no reading = black, written as PNG (formats image/png.h).
 #pragma once
 
 #include <array>

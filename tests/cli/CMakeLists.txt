@@ -19,3 +19,6 @@ add_dependencies(test_cli_run_realdata puppet-train puppet-run)
 puppet_add_test(test_cli_match SOURCES test_cli_match.cpp cli_runner.cpp
                 LIBS puppet_training_fixtures puppet_svg_structure nlohmann_json::nlohmann_json)
 add_dependencies(test_cli_match puppet-train)
+# The quick start's pipeline on the project's own sample, checked as a person would check it.
+puppet_add_test(test_sample_pipeline SOURCES test_sample_pipeline.cpp cli_runner.cpp LIBS puppet_formats)
+add_dependencies(test_sample_pipeline puppet-make-sample puppet-train puppet-run)

@@ -117,3 +117,45 @@ TEST_CASE("puppet-run MODEL RECORDING: the motion as CSV, BVH and glTF, the clas
   CHECK_THAT(unknown.err, Catch::Contains("unknown output format '.txt'"));
   CHECK(!fs::exists(dir + "/motion.txt"));
 }
+
+TEST_CASE(
+    "puppet-run frames: the clip file of the firmware, frame by frame as the runtime sees it") {
+  const std::string dir = test::scratch_dir("cli_run_frames");
+  const std::string recording = write_recording(dir);  // 30 frames at 15 fps: 59 at 30 fps
+  const auto whole = run_tool("puppet-run", {"frames", recording, dir + "/all.bin"});
+  INFO(whole.err);
+  REQUIRE(whole.exit_code == 0);
+  const std::string bytes = formats::read_file(dir + "/all.bin");
+  REQUIRE(bytes.size() == 59 * 264);  // t = 0 .. 29/15 s at 30 fps
+  // Frame 4 at 30 fps is recorded frame 2 (the latest at or before 4/30 s).
+  const puppet_user_frame u = test::standing_user(0.2 * 2);
+  const auto int32_at = [&](std::size_t offset) {
+    std::uint32_t v = 0;
+    for (int b = 3; b >= 0; --b) v = v << 8 | static_cast<unsigned char>(bytes[offset + b]);
+    return static_cast<std::int32_t>(v);
+  };
+  const std::size_t at = 4 * 264;
+  for (int j = 0; j < 20; ++j) {
+    for (int c = 0; c < 3; ++c) REQUIRE(int32_at(at + 12 * j + 4 * c) == u.position_mm[j][c]);
+    REQUIRE(bytes[at + 240 + j] == PUPPET_TRACKED);
+  }
+  REQUIRE(bytes[at + 260] == 1);  // user present
+  REQUIRE(bytes.substr(at + 261, 3) == std::string(3, '\0'));
+  REQUIRE(bytes[22 * 264 + 260] == 0);  // 22/30 s: recorded frame 11, nobody there
+  REQUIRE(bytes[22 * 264 + 240] == PUPPET_NOT_TRACKED);
+
+  const auto part = run_tool(
+      "puppet-run", {"frames", recording, dir + "/part.bin", "--first", "4", "--count", "10"});
+  REQUIRE(part.exit_code == 0);
+  REQUIRE(formats::read_file(dir + "/part.bin") == bytes.substr(4 * 264, 10 * 264));
+
+  const auto past =
+      run_tool("puppet-run", {"frames", recording, dir + "/past.bin", "--first", "59"});
+  CHECK(past.exit_code == 1);
+  CHECK(past.err.find("--first 59 is past the last frame (59 frames at 30 fps)") !=
+        std::string::npos);
+  CHECK_FALSE(fs::exists(dir + "/past.bin"));
+  const auto nowhere = run_tool("puppet-run", {"frames", recording, dir + "/no/such/dir/x.bin"});
+  CHECK(nowhere.exit_code == 1);
+  CHECK(nowhere.err.find("x.bin") != std::string::npos);
+}

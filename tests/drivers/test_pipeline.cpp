@@ -2,9 +2,8 @@
 // source, and a snapshot PNG: what plugs in later needs no driver change.
 #include <catch2/catch.hpp>
 
-#include <cairo.h>
-
 #include "core/files.h"
+#include "image/png.h"
 #include "io/depth_image.h"
 #include "io/depth_recording.h"
 #include "io/frame_pipeline.h"
@@ -65,9 +64,8 @@ TEST_CASE("recording -> pipeline -> tracker slot and sinks") {
   int depth_seen = 0;
   std::vector<double> nearest;
   pipeline.add_depth_sink([&](const io::DepthFrame&) { ++depth_seen; });
-  pipeline.add_user_sink([&](const puppet::formats::UserFrame& u) {
-    nearest.push_back(u.position_mm[0].z);
-  });
+  pipeline.add_user_sink(
+      [&](const puppet::formats::UserFrame& u) { nearest.push_back(u.position_mm[0].z); });
   std::atomic<bool> stop{false};
   const auto result = pipeline.run(0, stop);
   CHECK(result.frames == 5);
@@ -85,16 +83,18 @@ TEST_CASE("a depth snapshot is a colour PNG of the frame's size") {
   io::DepthFrame f;
   f.width = 64;
   f.height = 48;
-  for (int i = 0; i < 64 * 48; ++i) f.raw.push_back(static_cast<std::uint16_t>(i % 64 < 8 ? 2047 : 500 + (i % 64) * 8));
+  for (int i = 0; i < 64 * 48; ++i)
+    f.raw.push_back(static_cast<std::uint16_t>(i % 64 < 8 ? 2047 : 500 + (i % 64) * 8));
   io::write_depth_png(f, kinect::depth_table_fallback(), dir + "/d.png");
-  cairo_surface_t* s = cairo_image_surface_create_from_png((dir + "/d.png").c_str());
-  REQUIRE(cairo_surface_status(s) == CAIRO_STATUS_SUCCESS);
-  CHECK(cairo_image_surface_get_width(s) == 64);
-  CHECK(cairo_image_surface_get_height(s) == 48);
-  const auto* px = reinterpret_cast<const std::uint32_t*>(cairo_image_surface_get_data(s));
-  CHECK((px[0] & 0xFFFFFF) == 0);            // no reading: black
-  CHECK((px[40] & 0xFFFFFF) != 0);           // a depth: coloured
-  cairo_surface_destroy(s);
+  const puppet::formats::RgbImage image = puppet::formats::read_png(dir + "/d.png");
+  CHECK(image.width == 64);
+  CHECK(image.height == 48);
+  const std::uint8_t* none = image.pixel(0, 0);
+  CHECK((none[0] | none[1] | none[2]) == 0);  // no reading: black
+  const std::uint8_t* depth = image.pixel(40, 0);
+  CHECK((depth[0] | depth[1] | depth[2]) != 0);  // a depth: coloured
+  CHECK(std::array<std::uint8_t, 3>{depth[0], depth[1], depth[2]} ==
+        io::depth_colour(kinect::depth_table_fallback().mm[500 + 40 * 8]));
   CHECK(io::depth_colour(0) == std::array<std::uint8_t, 3>{0, 0, 0});
   CHECK(io::depth_colour(500) != io::depth_colour(4000));
 }

@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
                    workspace, workspace_size, rotations, 1024, (int32_t)perturb);
       char hex[17];
       clip_hash_hex(r.hash, hex);
-      printf("puppet clip: %u frames, %u joints, hash 0x%s\n", (unsigned)r.frames,
-             (unsigned)r.joints, hex);
+      printf("puppet clip: %u frames, %u joints, workspace %u bytes, hash 0x%s\n",
+             (unsigned)r.frames, (unsigned)r.joints, (unsigned)r.workspace, hex);
       if (r.status == PUPPET_OK) {
         code = 0;
       } else {

@@ -36,7 +36,11 @@ static void read_frame(const uint8_t* record, puppet_user_frame* frame) {
 clip_run_result clip_run(const void* model, size_t model_size, const uint8_t* frames,
                          uint32_t frame_count, void* workspace, size_t workspace_size,
                          int32_t* rotations, uint32_t joint_capacity, int32_t perturb_frame) {
-  clip_run_result result = {PUPPET_OK, 0, 0, 0xcbf29ce484222325ull};
+  clip_run_result result = {PUPPET_OK, 0, 0, 0, 0xcbf29ce484222325ull};
+  size_t needed = 0;
+  result.status = puppet_workspace_size(model, model_size, &needed);
+  if (result.status != PUPPET_OK) return result;
+  result.workspace = (uint32_t)needed;
   puppet_instance* instance = NULL;
   result.status = puppet_instance_init(workspace, workspace_size, model, model_size, &instance);
   if (result.status != PUPPET_OK) return result;

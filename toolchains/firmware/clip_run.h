@@ -23,6 +23,7 @@ typedef struct clip_run_result {
   puppet_status status; /* PUPPET_OK, or the first error */
   uint32_t frames;      /* frames stepped */
   uint32_t joints;      /* the character's joints */
+  uint32_t workspace;   /* the workspace bytes the model needs on this target */
   uint64_t hash;        /* FNV-1a 64 over every frame's output, byte by byte */
 } clip_run_result;
 

@@ -50,7 +50,10 @@ int main(void) {
   semihost_write(" frames, ");
   decimal(r.joints, number);
   semihost_write(number);
-  semihost_write(" joints, hash 0x");
+  semihost_write(" joints, workspace ");
+  decimal(r.workspace, number);
+  semihost_write(number);
+  semihost_write(" bytes, hash 0x");
   clip_hash_hex(r.hash, hex);
   semihost_write(hex);
   semihost_write("\n");

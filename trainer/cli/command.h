@@ -12,5 +12,6 @@ void add_convert(CLI::App& app, int& exit_code);
 void add_match(CLI::App& app, int& exit_code);
 void add_fit(CLI::App& app, int& exit_code);
 void add_eval(CLI::App& app, int& exit_code);
+void add_render(CLI::App& app, int& exit_code);
 
 }  // namespace puppet::trainer::cli

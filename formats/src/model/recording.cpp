@@ -37,4 +37,18 @@ void Recording::validate() const {
   }
 }
 
+std::vector<std::size_t> replay_order(const Recording& recording, double rate) {
+  std::vector<std::size_t> order;
+  if (recording.frames.empty()) return order;
+  const double t0 = recording.frames.front().time_s, end = recording.frames.back().time_s;
+  std::size_t at = 0;
+  for (std::size_t k = 0;; ++k) {
+    const double t = t0 + static_cast<double>(k) / rate;
+    if (t > end + 1e-9) break;
+    while (at + 1 < recording.frames.size() && recording.frames[at + 1].time_s <= t + 1e-9) ++at;
+    order.push_back(at);
+  }
+  return order;
+}
+
 }  // namespace puppet::formats

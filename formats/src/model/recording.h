@@ -18,9 +18,9 @@ enum class TrackingState : std::uint8_t { NotTracked = 0, Inferred = 1, Tracked 
 // Camera space, millimetres: right-handed, +Y up, +Z from the sensor toward the user,
 // +X toward the sensor's left (so the user's right side has the larger X).
 struct UserFrame {
-  double time_s = 0;                  // seconds from the recording's start
-  std::vector<Vec3> position_mm;      // one per joint of the recording's joint set
-  std::vector<TrackingState> state;   // one per joint
+  double time_s = 0;                 // seconds from the recording's start
+  std::vector<Vec3> position_mm;     // one per joint of the recording's joint set
+  std::vector<TrackingState> state;  // one per joint
 };
 
 // A labelled stretch of frames (a dataset's action segment, a repetition).
@@ -44,5 +44,11 @@ struct Recording {
   // goes backwards, a value is not finite, or a segment lies outside the frames.
   void validate() const;
 };
+
+// The recorded frame each frame at a fixed `rate` takes when a recording is replayed as a
+// live sensor's frames reach a program that steps at its own rate: frame k (time
+// t0 + k / rate, t0 the first frame's time) takes the latest recorded frame at or before its
+// time, up to the last frame's time. A 15 fps recording at 30 fps gives each frame twice.
+std::vector<std::size_t> replay_order(const Recording& recording, double rate);
 
 }  // namespace puppet::formats

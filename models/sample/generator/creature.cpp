@@ -16,7 +16,9 @@ namespace {
 
 const Vec3 kX{1, 0, 0}, kY{0, 1, 0}, kZ{0, 0, 1};
 
-double deg(double d) { return d * kPi / 180.0; }
+double deg(double d) {
+  return d * kPi / 180.0;
+}
 
 void add(Skeleton& s, const std::string& name, const std::string& parent, Vec3 offset) {
   formats::Joint j;
@@ -141,7 +143,7 @@ Motion lop_head_tilt(const Skeleton& s, const std::vector<double>& tilt, double 
   Motion m = Motion::rest_pose(s, tilt.size(), fps);
   m.name = "HeadTilt";
   for (std::size_t f = 0; f < tilt.size(); ++f) {
-    set_ears(m, s, f, 0.85, 0);
+    set_ears(m, s, f, 0, 0);  // the performer's hands hang: the ears as EarsRaise has them then
     turn(m, s, f, "Neck", axis_angle(kZ, deg(-20) * tilt[f]));
     turn(m, s, f, "Head", axis_angle(kZ, deg(-15) * tilt[f]));
   }

@@ -41,7 +41,10 @@ std::string project_text(const std::vector<std::string>& training) {
       "format = \"puppet-project\"\nversion = 1\nname = \"Lop, the sample creature\"\n\n"
       "[user]\njoint_set = \"kinect-v1\"\nmirror = true\n\n"
       "[character]\nfile = \"lop.glb\"\n\n"
-      "[matching]\npins = [[\"ElbowLeft\", \"Ear1.L\"], [\"ElbowRight\", \"Ear1.R\"]]\n\n"
+      // The elbows drive the ears; the spine and the shoulders' centre carry the lean to
+      // the neck and the head (matched alone, the user's head goes to the snout's tip).
+      "[matching]\npins = [[\"ElbowLeft\", \"Ear1.L\"], [\"ElbowRight\", \"Ear1.R\"],\n"
+      "        [\"Spine\", \"Neck\"], [\"ShoulderCenter\", \"Head\"]]\n\n"
       "[[pair]]\nuser = \"pairs/raise.rec\"\ncharacter = \"lop.glb#EarsRaise\"\n\n"
       "[[pair]]\nuser = \"pairs/lean.rec\"\ncharacter = \"lop.glb#HeadTilt\"\n";
   const auto examples = [&](std::initializer_list<const char*> segments) {

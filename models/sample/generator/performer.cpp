@@ -16,14 +16,22 @@ namespace kv1 = formats::kv1;
 
 const char* act_label(Act act) {
   switch (act) {
-    case Act::Idle: return "idle";
-    case Act::RaiseBoth: return "raise-both";
-    case Act::RaiseLeft: return "raise-left";
-    case Act::RaiseRight: return "raise-right";
-    case Act::LeanLeft: return "lean-left";
-    case Act::LeanRight: return "lean-right";
-    case Act::Walk: return "walk";
-    case Act::Absent: return "absent";
+    case Act::Idle:
+      return "idle";
+    case Act::RaiseBoth:
+      return "raise-both";
+    case Act::RaiseLeft:
+      return "raise-left";
+    case Act::RaiseRight:
+      return "raise-right";
+    case Act::LeanLeft:
+      return "lean-left";
+    case Act::LeanRight:
+      return "lean-right";
+    case Act::Walk:
+      return "walk";
+    case Act::Absent:
+      return "absent";
   }
   return "?";
 }
@@ -38,7 +46,9 @@ std::vector<Step> standard_script() {
 
 namespace {
 
-double deg(double d) { return d * kPi / 180.0; }
+double deg(double d) {
+  return d * kPi / 180.0;
+}
 // 0 -> 1 -> 0 over u in [0, 1], smooth at both ends and flat at the top.
 double rise_and_fall(double u) {
   double s = std::sin(kPi * std::clamp(u, 0.0, 1.0));
@@ -79,7 +89,8 @@ std::vector<Vec3> body_pose(const Performer& who, const PoseParams& p) {
     // forward and back opposite to the leg on its side.
     const double swing = deg(22) * p.walk * std::sin(p.walk_phase + (side > 0 ? kPi : 0));
     auto dir = [&](double e) {
-      return Vec3{side * std::sin(e) * std::cos(deg(30)) + side * 0.08, -std::cos(e) * std::cos(swing),
+      return Vec3{side * std::sin(e) * std::cos(deg(30)) + side * 0.08,
+                  -std::cos(e) * std::cos(swing),
                   std::sin(e) * std::sin(deg(30)) + std::sin(swing)};
     };
     auto unit = [](Vec3 v) { return v * (1.0 / formats::norm(v)); };
@@ -98,7 +109,8 @@ std::vector<Vec3> body_pose(const Performer& who, const PoseParams& p) {
     const Vec3 hp = hip + Vec3{side * 100 * s, -70 * s, 0};
     // Walking in place: the thigh flexes forward on its half of the cycle, the shin hangs
     // back so the foot rises under the knee.
-    const double flex = deg(50) * p.walk * std::max(0.0, std::sin(p.walk_phase + (side > 0 ? 0 : kPi)));
+    const double flex =
+        deg(50) * p.walk * std::max(0.0, std::sin(p.walk_phase + (side > 0 ? 0 : kPi)));
     const Vec3 k = hp + Vec3{0, -std::cos(flex), std::sin(flex)} * (430 * s);
     const Vec3 a = k + Vec3{0, -std::cos(flex * 0.9), -std::sin(flex * 0.9)} * (420 * s);
     j[hip_j] = hp;
@@ -132,8 +144,8 @@ formats::Recording perform(const Performer& who, const std::vector<Step>& script
     return Vec3{-b.x + who.offset_x_mm, b.y + floor_y, who.distance_mm - b.z};
   };
 
-  const int limbs[] = {kv1::HandLeft,  kv1::HandRight, kv1::WristLeft, kv1::WristRight,
-                       kv1::ElbowLeft, kv1::ElbowRight, kv1::FootLeft, kv1::FootRight,
+  const int limbs[] = {kv1::HandLeft,  kv1::HandRight,  kv1::WristLeft, kv1::WristRight,
+                       kv1::ElbowLeft, kv1::ElbowRight, kv1::FootLeft,  kv1::FootRight,
                        kv1::AnkleLeft, kv1::AnkleRight};
   std::vector<int> inferred_left(kv1::Count, 0);  // frames each joint stays inferred
   std::vector<Vec3> inferred_error(kv1::Count);
@@ -153,11 +165,21 @@ formats::Recording perform(const Performer& who, const std::vector<Step>& script
       p.arm_left = p.arm_right = idle_arms;
       const double up = deg(who.raise_deg) * rise_and_fall(u);
       switch (step.act) {
-        case Act::RaiseBoth: p.arm_left = p.arm_right = std::max(up, idle_arms); break;
-        case Act::RaiseLeft: p.arm_left = std::max(up, idle_arms); break;
-        case Act::RaiseRight: p.arm_right = std::max(up, idle_arms); break;
-        case Act::LeanLeft: p.lean = -deg(who.lean_deg) * rise_and_fall(u); break;
-        case Act::LeanRight: p.lean = deg(who.lean_deg) * rise_and_fall(u); break;
+        case Act::RaiseBoth:
+          p.arm_left = p.arm_right = std::max(up, idle_arms);
+          break;
+        case Act::RaiseLeft:
+          p.arm_left = std::max(up, idle_arms);
+          break;
+        case Act::RaiseRight:
+          p.arm_right = std::max(up, idle_arms);
+          break;
+        case Act::LeanLeft:
+          p.lean = -deg(who.lean_deg) * rise_and_fall(u);
+          break;
+        case Act::LeanRight:
+          p.lean = deg(who.lean_deg) * rise_and_fall(u);
+          break;
         case Act::Walk: {
           const double ramp = std::min({1.0, u * step.seconds / 0.6, (1 - u) * step.seconds / 0.6});
           p.walk = std::clamp(ramp, 0.0, 1.0);
@@ -165,7 +187,8 @@ formats::Recording perform(const Performer& who, const std::vector<Step>& script
           break;
         }
         case Act::Idle:
-        case Act::Absent: break;
+        case Act::Absent:
+          break;
       }
       p.walk_phase = walk_phase;
 

@@ -7,4 +7,5 @@ target_sources(puppet_trainer PRIVATE
   src/report/name_placement.cpp
   src/report/match_picture.cpp
   src/report/report_json.cpp
-  src/report/report_html.cpp)
+  src/report/report_html.cpp
+  src/report/motion_sheet.cpp)

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Every performance figure the project claims, measured in this run, as one table (README:
+# "Performance"). Builds without sanitizers into build-bench/ (Release) and runs:
+#   bench_runtime       the runtime against the trainer's double path + libsvm on the same
+#                       model and frames (the Husky project), model and workspace bytes, and
+#                       instructions per frame (callgrind, inside puppet_step)
+#   bench_matching      100 x 100 joints, both matching methods
+#   bench_fit           fit on the Husky project (the fit issue's real project)
+#   puppet-train fit    on the sample project (Lop)
+#   puppet-bench-depth  the driver's packet parsing and frame assembly against a memcpy
+# The Husky figures need ../shared/data; without it those rows say so. Raw outputs are kept
+# in out/bench/. Timings depend on the machine and what else it runs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh --bench
+dir=build-bench
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DPUPPET_SANITIZE=OFF >/dev/null
+cmake --build "$dir" -j"$(nproc)" --target bench_runtime bench_matching bench_fit \
+  puppet-bench-depth puppet-make-sample puppet-train puppet-run >/dev/null
+out=out/bench
+rm -rf "$out" && mkdir -p "$out"
+have_data=0
+[ -d ../shared/data ] && have_data=1
+
+if [ "$have_data" = 1 ]; then
+  "$dir/tests/bench_runtime" >"$out/runtime.txt" 2>&1
+  "$dir/bin/bench_fit" >"$out/fit_husky.txt" 2>&1
+fi
+"$dir/bin/bench_matching" >"$out/matching.txt" 2>&1
+"$dir/bin/puppet-bench-depth" >"$out/depth.txt" 2>&1
+"$dir/bin/puppet-make-sample" "$out/sample" >/dev/null
+"$dir/bin/puppet-train" fit "$out/sample/lop.toml" -o "$out/lop.puppet" >"$out/fit_sample.txt" 2>&1
+
+# first_match FILE SED-EXPRESSION: the first line's capture, or "n/a"
+pick() { local v; v=$(sed -n "$2" "$1" 2>/dev/null | head -n 1); echo "${v:-n/a}"; }
+husky() { if [ "$have_data" = 1 ]; then pick "$@"; else echo "needs ../shared/data"; fi; }
+
+row() { printf '| %s | %s | %s |\n' "$1" "$2" "$3"; }
+echo "| figure | measured now | goal |"
+echo "|---|---|---|"
+rt=$out/runtime.txt
+row "runtime time per frame (Husky model, its training frames)" \
+  "$(husky "$rt" 's/^time per frame: runtime \([0-9.]* us\).*/\1/p')" ""
+row "trainer's double path + libsvm, same model and frames" \
+  "$(husky "$rt" 's/.*double path + libsvm \([0-9.]* us\).*/\1/p')" ""
+row "runtime speed-up over the double path" \
+  "$(husky "$rt" 's/.* us: \([0-9.]*x\) .*/\1/p')" ">= 10x"
+row "instructions per frame (callgrind, inside puppet_step)" \
+  "$(husky "$rt" 's/^instructions per frame: \([0-9]*\) .*/\1/p')" "<= 150000"
+row "model bytes (Husky)" "$(husky "$rt" 's/.*model <= 32768 bytes (\([0-9]*\)).*/\1/p')" "<= 32768"
+row "workspace bytes (Husky)" "$(husky "$rt" 's/.*workspace <= 4096 bytes (\([0-9]*\)).*/\1/p')" "<= 4096"
+row "class agreement, runtime vs trainer" "$(husky "$rt" 's/.*class agreement >= 0.995 (\([0-9.]*\)).*/\1/p')" ">= 0.995"
+row "worst angle error, runtime vs trainer (deg)" "$(husky "$rt" 's/.*worst angle error <= 0.1 deg (\([0-9.]*\)).*/\1/p')" "<= 0.1"
+row "model and workspace bytes (sample, Lop)" \
+  "$(pick "$out/fit_sample.txt" 's/^model: \([0-9]*\) bytes, workspace \([0-9]*\) bytes.*/\1 and \2/p')" ""
+row "joint matching, 100 x 100 joints (default method)" \
+  "$(pick "$out/matching.txt" 's/^default method: 100 x 100 joints in \([0-9.]* ms\).*/\1/p')" "< 50 ms"
+row "joint matching, 100 x 100 joints (the paper's method)" \
+  "$(pick "$out/matching.txt" 's/^paper method: 100 x 100 joints in \([0-9.]* ms\).*/\1/p')" "< 50 ms"
+row "fit, Husky project (best of 3, wall)" "$(husky "$out/fit_husky.txt" 's/^fit, best of 3: wall \([0-9.]* s\).*/\1/p')" "<= 10 s"
+row "fit, sample project (wall)" "$(pick "$out/fit_sample.txt" 's/^fit took \([0-9.]* s\).*/\1/p')" ""
+row "depth frame: parse + assemble, as a ratio to a memcpy" \
+  "$(pick "$out/depth.txt" 's/^parse + assemble: .*(ratio \([0-9.]*\)).*/\1/p')" "< 3"
+row "depth frame: + 11-bit unpacking, ratio to a memcpy" \
+  "$(pick "$out/depth.txt" 's/^parse + assemble + unpack 11-bit: .*(ratio \([0-9.]*\)).*/\1/p')" ""
+row "replayed depth stream, frames assembled per second" \
+  "$(pick "$out/depth.txt" 's/.* = \([0-9]*\) frames\/s.*/\1/p')" ""
+echo
+echo "raw outputs: $out/"
