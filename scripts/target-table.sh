@@ -3,9 +3,10 @@
 # code size and static RAM, the workspace the sample model needs, and the exact
 # instructions per frame on a one-second walking clip (30 frames):
 #   - x86-64 host: valgrind's callgrind, collecting inside puppet_step only;
-#   - aarch64, armhf (qemu-user) and Cortex-M4F, Cortex-M0 (qemu-system-arm): QEMU's
+#   - Cortex-M4F and Cortex-M0 (the firmware under qemu-system-arm): QEMU's
 #     one-instruction-per-block execution trace, counting the instructions from each entry
-#     into puppet_step until control is back in its caller, clip_run.
+#     into puppet_step until control is back in its caller, clip_run (qemu-user's trace of
+#     the Linux targets names no functions, so they are not counted).
 # Needs scripts/cross.sh to have run (the cross builds and out/cross/lop.puppet).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,7 +41,7 @@ workspace_of() {  # the "workspace N bytes" a clip run printed
   sed -n 's/.*workspace \([0-9]*\) bytes.*/\1/p' | head -n 1
 }
 
-printf '| target | runtime code (bytes) | runtime static RAM (bytes) | workspace, sample model (bytes) | instructions per frame | counted by |\n'
+printf '| target | runtime code (bytes) | runtime data + bss (bytes) | workspace, sample model (bytes) | instructions per frame | counted by |\n'
 printf '|---|---|---|---|---|---|\n'
 
 # Host.
@@ -58,8 +59,8 @@ for target in aarch64-linux-gnu arm-linux-gnueabihf; do
   [ "$target" = arm-linux-gnueabihf ] && qemu=qemu-arm
   run=("$qemu" -L "/usr/$target")
   ws=$("${run[@]}" "$dir/bin/puppet-clip-hash" "$model" "$clip" | workspace_of)
-  n=$(count_trace "${run[@]}" "$dir/bin/puppet-clip-hash" "$model" "$clip")
-  printf '| %s | %s | %s | %s | %s | qemu-user trace |\n' "$target" "$code" "$ram" "$ws" $((n / frames))
+  # qemu-user's trace names no functions, so there is no count inside puppet_step here.
+  printf '| %s | %s | %s | %s | not counted | |\n' "$target" "$code" "$ram" "$ws"
 done
 
 for target in cortex-m4f cortex-m0; do
