@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The embedded proof (CI runs it after scripts/test.sh): the runtime cross-built for every
+# The embedded proof (run it after scripts/test.sh): the runtime cross-built for every
 # target, its tests run there under emulation, and the same model over the same clip giving
 # the host's fingerprint, bit for bit, on each.
 #
