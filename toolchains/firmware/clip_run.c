@@ -37,10 +37,6 @@ clip_run_result clip_run(const void* model, size_t model_size, const uint8_t* fr
                          uint32_t frame_count, void* workspace, size_t workspace_size,
                          int32_t* rotations, uint32_t joint_capacity, int32_t perturb_frame) {
   clip_run_result result = {PUPPET_OK, 0, 0, 0, 0xcbf29ce484222325ull};
-  size_t needed = 0;
-  result.status = puppet_workspace_size(model, model_size, &needed);
-  if (result.status != PUPPET_OK) return result;
-  result.workspace = (uint32_t)needed;
   puppet_instance* instance = NULL;
   result.status = puppet_instance_init(workspace, workspace_size, model, model_size, &instance);
   if (result.status != PUPPET_OK) return result;
@@ -48,6 +44,7 @@ clip_run_result clip_run(const void* model, size_t model_size, const uint8_t* fr
   result.status = puppet_instance_info(instance, &info);
   if (result.status != PUPPET_OK) return result;
   result.joints = info.character_joints;
+  result.workspace = info.workspace_bytes;
   if (info.character_joints > joint_capacity) {
     result.status = PUPPET_ERROR_BAD_ARGUMENT;
     return result;

@@ -37,24 +37,26 @@ static void decimal(uint32_t value, char* out) {
   *out = '\0';
 }
 
+/* `label` then `value` in decimal. */
+static void write_count(const char* label, uint32_t value) {
+  char number[11];
+  decimal(value, number);
+  semihost_write(label);
+  semihost_write(number);
+}
+
 int main(void) {
   const uint32_t model_size = (uint32_t)(firmware_model_end - firmware_model);
   const uint32_t frames = (uint32_t)(firmware_clip_end - firmware_clip) / PUPPET_CLIP_FRAME_BYTES;
   const clip_run_result r =
       clip_run(firmware_model, model_size, firmware_clip, frames, workspace, sizeof workspace,
                rotations, FIRMWARE_MAX_JOINTS, FIRMWARE_PERTURB_FRAME);
-  char number[11], hex[17];
-  semihost_write("puppet clip: ");
-  decimal(r.frames, number);
-  semihost_write(number);
-  semihost_write(" frames, ");
-  decimal(r.joints, number);
-  semihost_write(number);
-  semihost_write(" joints, workspace ");
-  decimal(r.workspace, number);
-  semihost_write(number);
-  semihost_write(" bytes, hash 0x");
+  char hex[17];
   clip_hash_hex(r.hash, hex);
+  write_count("puppet clip: ", r.frames);
+  write_count(" frames, ", r.joints);
+  write_count(" joints, workspace ", r.workspace);
+  semihost_write(" bytes, hash 0x");
   semihost_write(hex);
   semihost_write("\n");
   if (r.status != PUPPET_OK) {
