@@ -1,10 +1,14 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
+#include <ceres/jet.h>
+
+#include "fit/bell_curve_cost.h"
 #include "fit/form_fit.h"
 #include "fit/regression.h"
 #include "model/geometry.h"
@@ -71,6 +75,47 @@ const trainer::FormResult& result_of(const trainer::ChannelFit& fit, FitForm for
 }
 
 }  // namespace
+
+TEST_CASE("regression: the bell cost's written-out Jacobian is the automatic derivative") {
+  // Reference: bell() itself on Ceres' dual numbers, one derivative per parameter.
+  using Jet = ceres::Jet<double, 4>;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (const bool centred : {false, true}) {
+    const int n = centred ? 4 : 3;
+    for (int trial = 0; trial < 200; ++trial) {
+      std::vector<double> x(17), y(17);
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        x[i] = 3 * unit(rng);
+        y[i] = unit(rng);
+      }
+      // A and C anywhere in +-2 pi, B from 0.05 to 4, D within the samples.
+      const std::array<double, 4> p = {6 * unit(rng), 2.025 + 1.975 * unit(rng), 6 * unit(rng),
+                                       2 * unit(rng)};
+      const trainer::BellCurveCost cost(centred, x, y);
+      REQUIRE(cost.num_residuals() == 17);
+      REQUIRE(cost.parameter_block_sizes() == std::vector<std::int32_t>{n});
+      std::vector<double> residuals(x.size()), jacobian(x.size() * static_cast<std::size_t>(n));
+      const double* blocks[] = {p.data()};
+      double* jacobians[] = {jacobian.data()};
+      REQUIRE(cost.Evaluate(blocks, residuals.data(), jacobians));
+      const Jet a(p[0], 0), b(p[1], 1), c(p[2], 2), d = centred ? Jet(p[3], 3) : Jet(0.0);
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const Jet r = trainer::bell(a, b, c, Jet(x[i]) - d) - Jet(y[i]);
+        CHECK(residuals[i] == Approx(r.a).margin(1e-12));
+        for (int k = 0; k < n; ++k) {
+          INFO("centred " << centred << ", trial " << trial << ", sample " << i << ", d/dp" << k);
+          CHECK(jacobian[i * static_cast<std::size_t>(n) + static_cast<std::size_t>(k)] ==
+                Approx(r.v[k]).epsilon(1e-12).margin(1e-12));
+        }
+      }
+      // Without a Jacobian asked for, the residuals alone.
+      std::vector<double> alone(x.size());
+      REQUIRE(cost.Evaluate(blocks, alone.data(), nullptr));
+      CHECK(alone == residuals);
+    }
+  }
+}
 
 TEST_CASE("regression: the paper and centred forms recover known parameters") {
   // Tolerance: 4 standard errors of each estimate (noise 0.5 deg, K = 300), from the

@@ -8,6 +8,7 @@
 #include <ceres/ceres.h>
 #include <Eigen/QR>
 
+#include "fit/bell_curve_cost.h"
 #include "model/geometry.h"
 
 namespace puppet::trainer {
@@ -55,37 +56,18 @@ FormParams levels_for(double width, double centre, const std::vector<double>& x,
           std::clamp(beta[1], -level_max, level_max), centre};
 }
 
-template <int N>
-struct BellResidual {
-  double x, y;
-  template <typename T>
-  bool operator()(const T* const p, T* residual) const {
-    if constexpr (N == 4) {
-      residual[0] = bell(p[0], p[1], p[2], T(x) - p[3]) - T(y);
-    } else {
-      residual[0] = bell(p[0], p[1], p[2], T(x)) - T(y);
-    }
-    return true;
-  }
-};
-
 // Refines a start in place; returns the final sum of squares / 2 (Ceres' cost).
-template <int N>
-double refine(double* p, const std::vector<double>& x, const std::vector<double>& y,
+double refine(bool centred, double* p, const std::vector<double>& x, const std::vector<double>& y,
               const FormBounds& bounds) {
   ceres::Problem problem;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<BellResidual<N>, 1, N>(new BellResidual<N>{x[i], y[i]}),
-        nullptr, p);
-  }
+  problem.AddResidualBlock(new BellCurveCost(centred, x, y), nullptr, p);
   problem.SetParameterLowerBound(p, 0, -bounds.level_max);
   problem.SetParameterUpperBound(p, 0, bounds.level_max);
   problem.SetParameterLowerBound(p, 1, bounds.width_min);
   problem.SetParameterUpperBound(p, 1, bounds.width_max);
   problem.SetParameterLowerBound(p, 2, -bounds.level_max);
   problem.SetParameterUpperBound(p, 2, bounds.level_max);
-  if constexpr (N == 4) {
+  if (centred) {
     problem.SetParameterLowerBound(p, 3, bounds.centre_min);
     problem.SetParameterUpperBound(p, 3, bounds.centre_max);
   }
@@ -138,11 +120,7 @@ FormParams fit_bell(FitForm form, const std::vector<double>& x, const std::vecto
   double best_cost = grid.front().cost;
   for (std::size_t s = 0; s < keep; ++s) {
     FormParams p = grid[s].params;
-    if (centred) {
-      refine<4>(p.data(), x, y, bounds);
-    } else {
-      refine<3>(p.data(), x, y, bounds);
-    }
+    refine(centred, p.data(), x, y, bounds);
     const double cost = sum_of_squares(form, p, x, y);
     if (cost < best_cost) {
       best_cost = cost;

@@ -1,6 +1,6 @@
 // Least-squares fit of one form to (p_u, p_c) samples. The affine and constant forms are
-// solved in closed form; the paper and centred forms with Ceres (automatic derivatives,
-// Levenberg-Marquardt inside bounds) from several starts (docs/fit.md, "Fitting").
+// solved in closed form; the paper and centred forms with Ceres (Levenberg-Marquardt inside
+// bounds, on the Jacobian of fit/bell_curve_cost.h) from several starts (docs/fit.md, "Fitting").
 #pragma once
 
 #include <vector>

@@ -10,6 +10,7 @@ target_sources(puppet_trainer PRIVATE
   src/fit/canonical_pair.cpp
   src/fit/pair_alignment.cpp
   src/fit/regression_forms.cpp
+  src/fit/bell_curve_cost.cpp
   src/fit/form_fit.cpp
   src/fit/regression.cpp
   src/fit/driver_choice.cpp
