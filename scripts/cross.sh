@@ -21,7 +21,7 @@ host=build
 scripts/build.sh  # nothing to do after scripts/test.sh
 out=out/cross
 rm -rf "$out" && mkdir -p "$out"
-step() { printf '\n== cross: %s\n' "$*"; }
+step() { printf '\n== cross (%d s): %s\n' "$SECONDS" "$*"; }
 
 step "host: the sample model and a clip of the held-out performer"
 "$host/bin/puppet-make-sample" "$out/sample" >/dev/null

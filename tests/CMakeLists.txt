@@ -44,10 +44,12 @@ function(puppet_add_test name)
     target_link_libraries(${name} PRIVATE puppet_desktop_options)
   endif()
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  # Under the sanitizers (CI) a test file compiles at -O1, after the build type's -O2: the
-  # Catch2 assertions' expansions took half of CI's compile time at -O2, and -O1 cuts that by
-  # 40%. The code under test keeps its own flags; the tests' time is in that code.
-  if(PUPPET_SANITIZE)
+  # Under the sanitizers (CI) and in cross builds (also CI, scripts/cross.sh) a test file
+  # compiles at -O1, after the build type's -O2: the Catch2 assertions' expansions took half
+  # of CI's compile time at -O2, and -O1 cuts that by 40%. The code under test keeps its own
+  # flags (a cross build's runtime is the Release library a board gets); the tests' time is
+  # in that code.
+  if(PUPPET_SANITIZE OR CMAKE_CROSSCOMPILING)
     target_compile_options(${name} PRIVATE -O1)
   endif()
   set(labels ${T_LABELS})

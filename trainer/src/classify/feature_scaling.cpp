@@ -24,9 +24,16 @@ Eigen::VectorXd FeatureScaling::apply(const Eigen::VectorXd& x) const {
 }
 
 Eigen::MatrixXd FeatureScaling::apply_rows(const Eigen::MatrixXd& x) const {
+  if (static_cast<std::size_t>(x.cols()) != size()) {
+    throw std::invalid_argument("scaling: " + std::to_string(x.cols()) + " features, expected " +
+                                std::to_string(size()));
+  }
+  // Column by column, the storage order: the evaluation scales every fold's whole table.
   Eigen::MatrixXd out(x.rows(), x.cols());
-  for (Eigen::Index r = 0; r < x.rows(); ++r)
-    out.row(r) = apply(Eigen::VectorXd(x.row(r))).transpose();
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    const auto feature = static_cast<std::size_t>(c);
+    for (Eigen::Index r = 0; r < x.rows(); ++r) out(r, c) = apply(feature, x(r, c));
+  }
   return out;
 }
 

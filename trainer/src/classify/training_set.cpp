@@ -45,9 +45,14 @@ FeatureTable select_rows(const FeatureTable& table, const std::vector<std::size_
   FeatureTable out;
   std::map<int, int> subject_index;  // old index -> new, in order of appearance
   out.x.resize(static_cast<Eigen::Index>(keep.size()), table.x.cols());
+  // Column by column, the storage order (a row copy strides across the whole table).
+  for (Eigen::Index c = 0; c < table.x.cols(); ++c) {
+    for (std::size_t i = 0; i < keep.size(); ++i) {
+      out.x(static_cast<Eigen::Index>(i), c) = table.x(static_cast<Eigen::Index>(keep[i]), c);
+    }
+  }
   for (std::size_t i = 0; i < keep.size(); ++i) {
     const std::size_t r = keep[i];
-    out.x.row(static_cast<Eigen::Index>(i)) = table.x.row(static_cast<Eigen::Index>(r));
     out.label.push_back(table.label[r]);
     out.sequence.push_back(table.sequence[r]);
     out.frame.push_back(table.frame[r]);
