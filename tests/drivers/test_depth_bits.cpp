@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <vector>
 
 #include "kinect/depth_bits.h"
 #include "kinect/depth_to_mm.h"
@@ -28,6 +29,64 @@ TEST_CASE("pack and unpack are inverse on random values") {
   pack_depth_11bit(values.data(), values.size(), packed.data());
   unpack_depth_11bit(packed.data(), values.size(), back.data());
   CHECK(back == values);
+}
+
+namespace {
+
+// The rule of §3 read bit by bit, independent of every kernel: pixel k is bits 11k..11k+10.
+std::uint16_t read_bits(const std::vector<std::uint8_t>& packed, std::size_t k) {
+  unsigned v = 0;
+  for (std::size_t bit = k * 11; bit < k * 11 + 11; ++bit) {
+    v = v << 1 | (packed[bit / 8] >> (7 - bit % 8) & 1u);
+  }
+  return static_cast<std::uint16_t>(v);
+}
+
+// Every count up to a few vector steps (each remainder of 8, and the vector loops' stops),
+// then long odd ones and a whole frame.
+std::vector<std::size_t> pixel_counts() {
+  std::vector<std::size_t> counts;
+  for (std::size_t n = 0; n <= 80; ++n) counts.push_back(n);
+  for (std::size_t n : {std::size_t{1001}, std::size_t{4099}, kDepthPixels}) counts.push_back(n);
+  return counts;
+}
+
+}  // namespace
+
+TEST_CASE("every unpacking kernel reads random bytes as the bit-by-bit rule does") {
+  std::mt19937 rng(11);
+  for (const UnpackKernel kernel : unpack_kernels_available()) {
+    for (const std::size_t pixels : pixel_counts()) {
+      INFO(to_string(kernel) << ", " << pixels << " pixels");
+      // Exactly the bytes the count takes, on the heap: ASan stops any read past them.
+      std::vector<std::uint8_t> packed(packed_11bit_bytes(pixels));
+      for (auto& b : packed) b = static_cast<std::uint8_t>(rng());
+      std::vector<std::uint16_t> out(pixels + 1, 0xBEEF);  // the last one must stay
+      unpack_depth_11bit_with(kernel, packed.data(), pixels, out.data());
+      std::size_t wrong = 0;
+      for (std::size_t k = 0; k < pixels; ++k) wrong += out[k] != read_bits(packed, k);
+      CHECK(wrong == 0);
+      CHECK(out[pixels] == 0xBEEF);
+    }
+  }
+}
+
+TEST_CASE("every unpacking kernel inverts the bit-by-bit packer, any pixel count") {
+  std::mt19937 rng(13);
+  for (const UnpackKernel kernel : unpack_kernels_available()) {
+    for (const std::size_t pixels : pixel_counts()) {
+      INFO(to_string(kernel) << ", " << pixels << " pixels");
+      std::vector<std::uint16_t> values(pixels), back(pixels);
+      for (auto& x : values) x = static_cast<std::uint16_t>(rng() & 0x7FF);
+      std::vector<std::uint8_t> packed(packed_11bit_bytes(pixels));
+      pack_depth_11bit(values.data(), pixels, packed.data());
+      if (pixels % 8 != 0) {  // the bits after the last value are zero
+        CHECK((packed.back() & (0xFFu >> (pixels * 11 % 8))) == 0);
+      }
+      unpack_depth_11bit_with(kernel, packed.data(), pixels, back.data());
+      CHECK(back == values);
+    }
+  }
 }
 
 TEST_CASE("packet headers: magic, flag nibbles, sequence, little-endian timestamp") {
