@@ -11,7 +11,11 @@ StreamLayout depth_11bit_layout() {
 }
 
 FrameAssembler::FrameAssembler(const StreamLayout& layout, FrameCallback on_frame)
-    : layout_(layout), on_frame_(std::move(on_frame)), frame_(layout.frame_bytes) {}
+    : layout_(layout),
+      packets_(layout.packets_per_frame()),
+      last_packet_(layout.frame_bytes - (packets_ - 1) * layout.packet_data),
+      on_frame_(std::move(on_frame)),
+      frame_(layout.frame_bytes) {}
 
 void FrameAssembler::feed(const std::uint8_t* data, std::size_t length) {
   ++stats_.packets;
@@ -65,7 +69,7 @@ void FrameAssembler::feed(const std::uint8_t* data, std::size_t length) {
         drop_frame();  // more packets than a frame has: this end belongs to a later frame
         return;
       }
-      if (damaged_ || next_index_ + 1 != layout_.packets_per_frame()) {
+      if (damaged_ || next_index_ + 1 != packets_) {
         drop_frame();
         return;
       }
@@ -120,16 +124,14 @@ bool FrameAssembler::accept_sequence(std::uint8_t sequence) {
 // Copies one packet's data to its place; false (and the frame dropped) when the index is
 // past the frame's last packet.
 bool FrameAssembler::place(std::size_t index, const std::uint8_t* data, std::size_t length) {
-  const std::size_t packets = layout_.packets_per_frame();
-  if (index >= packets) {
+  if (index >= packets_) {
     drop_frame();
     return false;
   }
-  const std::size_t offset = index * layout_.packet_data;
-  const std::size_t expected =
-      index + 1 == packets ? layout_.frame_bytes - offset : layout_.packet_data;
+  const std::size_t expected = index + 1 == packets_ ? last_packet_ : layout_.packet_data;
   if (length != expected) damaged_ = true;
-  std::memcpy(frame_.data() + offset, data, length < expected ? length : expected);
+  std::memcpy(frame_.data() + index * layout_.packet_data, data,
+              length < expected ? length : expected);
   return true;
 }
 

@@ -73,6 +73,8 @@ class FrameAssembler {
   bool place(std::size_t index, const std::uint8_t* data, std::size_t length);
 
   StreamLayout layout_;
+  std::size_t packets_;      // layout_.packets_per_frame(), divided once, not per packet
+  std::size_t last_packet_;  // data bytes of the frame's last packet
   FrameCallback on_frame_;
   std::vector<std::uint8_t> frame_;
   AssemblerStats stats_;

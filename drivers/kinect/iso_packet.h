@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "kinect/protocol.h"
+
 namespace puppet::drivers::kinect {
 
 struct PacketHeader {
@@ -20,9 +22,22 @@ enum class PacketCheck {
   BadMagic,  // not "RB"
 };
 
-// Reads the header of `data` (length bytes) into `header`; only Ok fills it.
-PacketCheck parse_packet_header(const std::uint8_t* data, std::size_t length,
-                                PacketHeader& header);
+// Reads the header of `data` (length bytes) into `header`; only Ok fills it. Inline: it runs
+// for every packet, about 8 000 a second, in the assembler's loop.
+inline PacketCheck parse_packet_header(const std::uint8_t* data, std::size_t length,
+                                       PacketHeader& header) {
+  if (length == 0) return PacketCheck::Empty;
+  if (length < kPacketHeaderBytes) return PacketCheck::TooShort;
+  if (data[0] != kReplyMagic[0] || data[1] != kReplyMagic[1]) return PacketCheck::BadMagic;
+  // Bytes 2, 4, 6 and 7 have no known meaning (§7) and are not checked.
+  header.stream = data[3] & 0xF0;
+  header.position = data[3] & 0x0F;
+  header.sequence = data[5];
+  header.timestamp =
+      static_cast<std::uint32_t>(data[8]) | static_cast<std::uint32_t>(data[9]) << 8 |
+      static_cast<std::uint32_t>(data[10]) << 16 | static_cast<std::uint32_t>(data[11]) << 24;
+  return PacketCheck::Ok;
+}
 
 // The inverse, for generators of test traffic: writes 12 header bytes.
 void write_packet_header(const PacketHeader& header, std::uint8_t* out);

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "kinect/depth_bits.h"
 #include "kinect/protocol.h"
@@ -40,7 +42,10 @@ class KinectDepthSource::Handler : public usb::IsoHandler {
     std::unique_lock<std::mutex> lock(mutex_);
     ready_.wait_for(lock, timeout, [this] { return !queue_.empty() || ended_; });
     if (!queue_.empty()) {
-      out = std::move(queue_.front());
+      // The caller's previous frame is overwritten: its 600 KB buffer is kept for a coming
+      // frame, which then needs no allocation (fresh pages, zero-filled) of its own.
+      std::swap(out, queue_.front());
+      keep_spare(queue_.front().raw);
       queue_.pop_front();
       return io::SourceStatus::Frame;
     }
@@ -65,7 +70,8 @@ class KinectDepthSource::Handler : public usb::IsoHandler {
     io::DepthFrame frame;
     frame.width = kDepthWidth;
     frame.height = kDepthHeight;
-    frame.raw.resize(kDepthPixels);
+    frame.raw.swap(spare_);
+    frame.raw.resize(kDepthPixels);  // nothing to do for a buffer the consumer gave back
     unpack_depth_11bit(f.bytes, kDepthPixels, frame.raw.data());
     frame.device_timestamp = f.timestamp;
     frame.host_time_s =
@@ -75,6 +81,7 @@ class KinectDepthSource::Handler : public usb::IsoHandler {
     frame.packets_lost_before = f.lost_before;
     pending_consumer_drops_ = 0;
     if (queue_.size() >= queue_frames_) {
+      keep_spare(queue_.front().raw);
       queue_.pop_front();  // the consumer is behind: keep the newest frames
       ++dropped_slow_consumer_;
       ++pending_consumer_drops_;
@@ -83,12 +90,18 @@ class KinectDepthSource::Handler : public usb::IsoHandler {
     ready_.notify_all();
   }
 
+  // One buffer is enough: in a steady stream the consumer gives back one per frame taken.
+  void keep_spare(std::vector<std::uint16_t>& raw) {
+    if (raw.capacity() > spare_.capacity()) spare_.swap(raw);
+  }
+
   std::size_t queue_frames_;
   std::chrono::steady_clock::time_point opened_;
   mutable std::mutex mutex_;
   std::condition_variable ready_;
   FrameAssembler assembler_;
   std::deque<io::DepthFrame> queue_;
+  std::vector<std::uint16_t> spare_;  // a delivered frame's buffer, for the next frame
   std::uint64_t delivered_ = 0;
   std::uint64_t dropped_slow_consumer_ = 0;
   std::uint64_t pending_consumer_drops_ = 0;
