@@ -7,7 +7,8 @@
 #   bench_matching      100 x 100 joints, both matching methods
 #   bench_fit           fit on the Husky project (the fit issue's real project)
 #   puppet-train fit    on the sample project (Lop)
-#   puppet-bench-depth  the driver's packet parsing and frame assembly against a memcpy
+#   puppet-bench-depth  the driver's packet parsing, frame assembly and unpacking against a
+#                       plain copy of the same packets' payloads (the same cold stream)
 # The Husky figures need ../shared/data; without it those rows say so. Raw outputs are kept
 # in out/bench/. Timings depend on the machine and what else it runs.
 set -euo pipefail
@@ -59,9 +60,9 @@ row "joint matching, 100 x 100 joints (the paper's method)" \
   "$(pick "$out/matching.txt" 's/^paper method: 100 x 100 joints in \([0-9.]* ms\).*/\1/p')" "< 50 ms"
 row "fit, Husky project (best of 3, wall)" "$(husky "$out/fit_husky.txt" 's/^fit, best of 3: wall \([0-9.]* s\).*/\1/p')" "<= 10 s"
 row "fit, sample project (wall)" "$(pick "$out/fit_sample.txt" 's/^fit took \([0-9.]* s\).*/\1/p')" ""
-row "depth frame: parse + assemble, as a ratio to a memcpy" \
+row "depth frame: parse + assemble, ratio to copying the packets' payloads" \
   "$(pick "$out/depth.txt" 's/^parse + assemble: .*(ratio \([0-9.]*\)).*/\1/p')" "< 3"
-row "depth frame: + 11-bit unpacking, ratio to a memcpy" \
+row "depth frame: + 11-bit unpacking, ratio to copying the payloads" \
   "$(pick "$out/depth.txt" 's/^parse + assemble + unpack 11-bit: .*(ratio \([0-9.]*\)).*/\1/p')" ""
 row "replayed depth stream, frames assembled per second" \
   "$(pick "$out/depth.txt" 's/.* = \([0-9]*\) frames\/s.*/\1/p')" ""
