@@ -10,60 +10,10 @@ namespace puppet::rt {
 
 constexpr int kCordicSteps = 48;
 
-// round(atan(2^-i) / (2 pi) * 2^64), from gen_constants.py (mpmath, 60 digits); entry 0 is
-// exactly an eighth of a turn.
-inline constexpr uint64_t kCordicAtanTurns[] = {
-    2305843009213693952u,
-    1361218612134873190u,
-    719230530580881038u,
-    365092647525521947u,
-    183254791493294829u,
-    91716730292036216u,
-    45869556482713130u,
-    22936177926750895u,
-    11468263948075831u,
-    5734153847876408u,
-    2867079658191483u,
-    1433540170878135u,
-    716770128161890u,
-    358385069421298u,
-    179192535378193u,
-    89596267772540u,
-    44798133896700u,
-    22399066949654u,
-    11199533474990u,
-    5599766737515u,
-    2799883368760u,
-    1399941684380u,
-    699970842190u,
-    349985421095u,
-    174992710548u,
-    87496355274u,
-    43748177637u,
-    21874088818u,
-    10937044409u,
-    5468522205u,
-    2734261102u,
-    1367130551u,
-    683565276u,
-    341782638u,
-    170891319u,
-    85445659u,
-    42722830u,
-    21361415u,
-    10680707u,
-    5340354u,
-    2670177u,
-    1335088u,
-    667544u,
-    333772u,
-    166886u,
-    83443u,
-    41722u,
-    20861u,
-};
-static_assert(sizeof(kCordicAtanTurns) / sizeof(kCordicAtanTurns[0]) == kCordicSteps,
-              "one angle per step");
+// round(atan(2^-i) / (2 pi) * 2^64), i = 0 .. kCordicSteps - 1 (cordic.cpp). Defined there,
+// not inline here: an inline table is a GNU "unique" symbol, which a static archive's symbol
+// check would have to explain.
+extern const uint64_t kCordicAtanTurns[kCordicSteps];
 // round(2^60 / K), K = prod over the steps of sqrt(1 + 2^-2i) (the CORDIC gain).
 constexpr int64_t kCordicInverseGainQ60 = 700114967507363238;
 
