@@ -127,8 +127,9 @@ puppet_status puppet_step(puppet_instance* instance, const puppet_user_frame* fr
 /* Back to the state right after init (a new visitor). */
 puppet_status puppet_reset(puppet_instance* instance);
 
-/* What the last step computed on the way, for tests and for the trainer's check of its own
- * exports: pointers into the workspace, valid until the next step or reset. */
+/* What the last step computed on the way, for tests, for the trainer's check of its own
+ * exports and for sinks that report the blend (puppet-run --osc): pointers into the
+ * workspace, valid until the next step or reset. */
 typedef struct puppet_frame_trace {
   const int32_t* user_channels_q28; /* the user's angle channels (angle q28, radians * 2^28);
                                        only the bones the model's regressions read, and the
@@ -146,6 +147,13 @@ typedef struct puppet_frame_trace {
    * the last frame with a body; NULL without a classifier. */
   const int32_t* decision_values_q16;
   uint32_t decision_value_count;
+  /* The cross-fade after a class change (crossfade_frames long): the weight the last step's
+   * blend gave the class in force against the class fading out (0..32768, 32768 = 1: the
+   * class in force alone, as when no fade runs), before the blend limit. While it is below
+   * 32768, fading_class_index is the class fading out (-1: no class, the rest pose); with no
+   * fade running it is -1. */
+  uint16_t fade_weight_q15;
+  int16_t fading_class_index;
 } puppet_frame_trace;
 
 puppet_status puppet_trace(const puppet_instance* instance, puppet_frame_trace* trace);

@@ -1,6 +1,7 @@
 // The C API's model and instance functions (puppet.h); the frame itself is step.cpp.
 #include <string.h>
 
+#include "instance/compose_pose.h"
 #include "instance/instance.h"
 #include "instance/model_info.h"
 #include "model/open_model.h"
@@ -117,6 +118,9 @@ puppet_status puppet_trace(const puppet_instance* pointer, puppet_frame_trace* t
   trace->decision_values_q16 = classifier ? instance->decision_values : nullptr;
   trace->decision_value_count =
       classifier ? static_cast<uint32_t>(puppet::rt::class_pairs(classifier->classes)) : 0;
+  const bool fade = puppet::rt::fading(*instance);
+  trace->fade_weight_q15 = fade ? puppet::rt::fade_weight(*instance) : puppet::rt::kWeightOne;
+  trace->fading_class_index = static_cast<int16_t>(fade ? instance->fading.class_index : -1);
   return PUPPET_OK;
 }
 

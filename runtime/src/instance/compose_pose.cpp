@@ -1,6 +1,7 @@
 #include "instance/compose_pose.h"
 
 #include "fixed/bits.h"
+#include "fixed/reciprocal.h"
 #include "jobs/clip_sample_job.h"
 #include "jobs/synthesis_job.h"
 
@@ -24,6 +25,16 @@ Vec3Mm rest_root_mm(const model::ModelView& model) {
   return {static_cast<mm_t>(shift_right_round(o[0], n)),
           static_cast<mm_t>(shift_right_round(o[1], n)),
           static_cast<mm_t>(shift_right_round(o[2], n))};
+}
+
+bool fading(const puppet_instance& instance) {
+  return instance.fading.class_index != instance.current.class_index &&
+         instance.fade_frame < instance.model.settings->crossfade_frames;
+}
+
+weight_q15_t fade_weight(const puppet_instance& instance) {
+  return static_cast<weight_q15_t>(divide_floor(uint64_t{kWeightOne} * instance.fade_frame,
+                                                instance.model.settings->crossfade_frames));
 }
 
 void compose_class_pose(const puppet_instance& instance, Span<const SynthesisJointRecord> weights,

@@ -20,7 +20,6 @@
 //
 // The classifier's scratch (workspace_layout.h) shares its bytes with the regression's and
 // the poses': steps 1-3 are done with it before step 6 writes there.
-#include "fixed/reciprocal.h"
 #include "instance/compose_pose.h"
 #include "instance/instance.h"
 #include "instance/user_drive.h"
@@ -112,11 +111,6 @@ void switch_class(puppet_instance& p, int32_t next) {
   p.current.clock = ClipClock{0};
 }
 
-bool fading(const puppet_instance& p) {
-  return p.fading.class_index != p.current.class_index &&
-         p.fade_frame < p.model.settings->crossfade_frames;
-}
-
 // The target pose of this frame into p.current (faded from p.fading when a fade runs).
 void compose(puppet_instance& p) {
   const Span<const SynthesisJointRecord> weights = {p.weights, p.model.joint_count};
@@ -127,8 +121,7 @@ void compose(puppet_instance& p) {
   BlendJob blend;
   blend.from = {p.fading.rotations, p.model.joint_count};
   blend.to = {p.current.rotations, p.model.joint_count};
-  blend.weight = static_cast<weight_q15_t>(
-      divide_floor(uint64_t{kWeightOne} * p.fade_frame, p.model.settings->crossfade_frames));
+  blend.weight = fade_weight(p);
   blend.rotations = {p.current.rotations, p.model.joint_count};
   blend.from_translations = {&p.fading.root_mm, 1};
   blend.to_translations = {&p.current.root_mm, 1};

@@ -53,3 +53,34 @@ TEST_CASE("classes: the switching rule, the cross-fade, the owned joint") {
   CHECK(wave_frames > 40);
   CHECK(h.pose().class_index == 0);
 }
+
+TEST_CASE("classes: the trace reports the cross-fade's weight and the class fading out") {
+  const test::ModelBytes model = test::tiny_model();
+  test::Harness h(model);
+  const std::uint32_t frames = h.info().crossfade_frames;  // the tiny model's 10
+  REQUIRE(frames == 10);
+  int fades = 0;
+  int from = -1;           // the class the running fade started from
+  std::uint32_t into = 0;  // steps since the last switch (0: none yet)
+  for (int f = 0; f < 120; ++f) {
+    const int was = h.pose().class_index;
+    REQUIRE(h.step(frame_at(f)) == PUPPET_OK);
+    if (h.pose().class_index != was) {
+      ++fades;
+      from = was;
+      into = 0;
+    }
+    if (fades > 0) ++into;
+    const puppet_frame_trace t = h.trace();
+    INFO("frame " << f << ", step " << into << " of the fade from " << from);
+    if (fades > 0 && into < frames) {
+      // The k-th frame of the fade gives the new class k / crossfade_frames, rounded down.
+      CHECK(t.fade_weight_q15 == 32768u * into / frames);
+      CHECK(t.fading_class_index == from);
+    } else {
+      CHECK(t.fade_weight_q15 == 32768);
+      CHECK(t.fading_class_index == -1);
+    }
+  }
+  CHECK(fades == 2);
+}
