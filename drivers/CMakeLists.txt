@@ -4,7 +4,7 @@
 # Layers, each its own library so tests link only what they exercise:
 #   usb/     transport interface + libusb and replay implementations
 #   kinect/  the Kinect v1 protocol on that interface (+ kinect/sim: generated traffic)
-#   io/      frames, sources, sinks (depth recordings, OSC, PNG snapshots)
+#   io/      frames, sources, sinks (depth recordings, motion files, OSC, PNG snapshots)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 find_package(Threads REQUIRED)
 
@@ -43,6 +43,8 @@ add_library(puppet_driver_io STATIC
   io/frame_pipeline.cpp
   io/osc.cpp
   io/osc_sink.cpp
+  io/motion_csv.cpp
+  io/motion_file_sink.cpp
   io/depth_image.cpp
 )
 target_link_libraries(puppet_driver_io PUBLIC puppet_kinect puppet_formats

@@ -123,14 +123,14 @@ void run_accel(KinectSession& session) {
   });
 }
 
-// A neutral character frame per depth frame: the runtime that makes real ones comes later;
-// until then --osc proves the stream end to end (addresses, rate, frame times).
-io::CharacterFrame rest_pose(double time_s) {
+// A neutral character frame per depth frame: the tracker that turns depth into a user comes
+// later; until then --osc proves the stream end to end (addresses, rate, frame times). It is
+// what a run gives with no class, no fade and nobody driving.
+io::CharacterFrame rest_pose(const io::DepthFrame& depth) {
   io::CharacterFrame f;
-  f.time_s = time_s;
+  f.number = static_cast<std::uint32_t>(depth.number);
+  f.time_s = depth.host_time_s;
   for (const auto& name : formats::kinect_v1().names) f.joints.push_back({name, formats::Quat{}});
-  f.class_name = "rest";
-  f.blend_weight = 0;
   return f;
 }
 
@@ -151,8 +151,7 @@ void run_stream(KinectSession& session, const StreamOptions& options,
   std::unique_ptr<io::OscSink> osc;
   if (!options.osc.empty()) {
     osc = std::make_unique<io::OscSink>(options.osc);
-    pipeline.add_depth_sink(
-        [&osc](const io::DepthFrame& f) { osc->send(rest_pose(f.host_time_s)); });
+    pipeline.add_depth_sink([&osc](const io::DepthFrame& f) { osc->add(rest_pose(f)); });
   }
   attach(*source, pipeline);
 

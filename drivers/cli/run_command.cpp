@@ -1,93 +1,112 @@
-// `puppet-run MODEL RECORDING --out OUT [--classes FILE.csv]`: the runtime over a recording,
-// the character's motion written as BVH, glTF (.gltf, .glb) or CSV by OUT's extension, and
-// with --classes the class in force per frame. Frames are replayed at the model's rate: model
-// frame k (time t0 + k / rate) takes the latest recorded frame at or before its time, as a
-// live sensor's frames reach a runtime that steps at its own rate.
+// `puppet-run MODEL RECORDING [--out OUT] [--classes FILE.csv] [--osc HOST:PORT] [--realtime]`:
+// the runtime over a recording, each step's output frame fed to every sink asked for
+// (io/motion_sink.h): --out writes the character's motion as BVH, glTF (.gltf, .glb) or CSV
+// by OUT's extension, --classes the class in force per frame, --osc streams each frame as one
+// OSC bundle over UDP (io/osc_sink.h has the addresses). At least one of --out and --osc.
+// Frames are replayed at the model's rate: model frame k (time t0 + k / rate) takes the
+// latest recorded frame at or before its time, as a live sensor's frames reach a runtime
+// that steps at its own rate. With --realtime frame k goes out at k / rate seconds after the
+// first (steady clock), so a renderer sees live speed; without it, as fast as they come.
+// Every sink is opened before the first step (the OSC target resolved, the files' folders
+// checked), so bad arguments fail before any work; the time per frame counts puppet_step
+// alone.
 #include <chrono>
 #include <cstdio>
 #include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "command.h"
-#include "core/files.h"
 #include "inputs/inputs.h"
-#include "model/joint_sets.h"
+#include "io/motion_file_sink.h"
+#include "io/osc_sink.h"
 #include "model_file.h"
-#include "motion_csv.h"
 #include "runtime_frames.h"
 
 namespace puppet::drivers::cli {
 namespace {
 
 struct RunArgs {
-  std::string model, recording, out, classes;
+  std::string model, recording, out, classes, osc;
+  bool realtime = false;
 };
 
-// Refused before any work: the output format by the extension.
-void require_output_format(const std::string& path) {
-  const std::string ext = formats::extension_of(path);
-  if (ext != "csv" && ext != "bvh" && ext != "gltf" && ext != "glb") {
-    throw std::runtime_error(path + ": unknown output format '." + ext +
-                             "' (use .bvh, .gltf, .glb or .csv)");
+void print_summary(const RunArgs& a, const io::OscSink* osc) {
+  if (!a.out.empty()) {
+    std::printf("motion: %s%s%s\n", a.out.c_str(),
+                a.classes.empty() ? "" : ", classes: ", a.classes.c_str());
+  } else if (!a.classes.empty()) {
+    std::printf("classes: %s\n", a.classes.c_str());
   }
-}
-
-void write_motion(const std::string& path, const formats::Skeleton& skeleton,
-                  const MotionRecorder& recorded, const std::vector<std::string>& class_names) {
-  if (formats::extension_of(path) == "csv") {
-    write_motion_csv(path, skeleton, recorded.motion(), recorded.classes(), class_names);
-  } else {
-    formats::save_character(path, skeleton, {recorded.motion()});
+  if (osc) {
+    std::printf("osc: %s, %llu bundles sent", a.osc.c_str(),
+                static_cast<unsigned long long>(osc->sent()));
+    if (osc->failed() > 0) {
+      std::printf(", %llu refused (nothing listening)",
+                  static_cast<unsigned long long>(osc->failed()));
+    }
+    std::printf("\n");
   }
 }
 
 int run_model(const RunArgs& a) {
-  require_output_format(a.out);
+  // The sinks first: a bad HOST:PORT, an unknown host or format, or a folder that cannot be
+  // written fails here, before the run.
+  std::vector<std::unique_ptr<io::MotionSink>> sinks;
+  io::OscSink* osc = nullptr;
+  if (!a.osc.empty()) {
+    auto sink = std::make_unique<io::OscSink>(a.osc);
+    osc = sink.get();
+    sinks.push_back(std::move(sink));
+  }
   const ModelFile model(a.model);
   Character character(model);
-  const formats::Recording recording = formats::load_user_frames(a.recording);
-  require_kinect_v1(recording, a.recording);
-
   puppet_instance* p = character.instance();
   const formats::Skeleton skeleton = character_skeleton(p, puppet_model_name(p));
-  std::vector<std::string> class_names;
-  for (std::uint32_t k = 0; k < model.info().classes; ++k)
-    class_names.push_back(puppet_class_name(p, k));
-
   constexpr double kRate = 30;  // models/FORMAT.md: the settings' frame rate (the Kinect's)
-  MotionRecorder recorded(skeleton, kRate);
+  if (!a.out.empty()) sinks.push_back(std::make_unique<io::MotionFileSink>(a.out, skeleton, kRate));
+  if (!a.classes.empty()) sinks.push_back(std::make_unique<io::ClassesFileSink>(a.classes));
+
+  const formats::Recording recording = formats::load_user_frames(a.recording);
+  require_kinect_v1(recording, a.recording);
   std::vector<std::int32_t> rotations(4 * std::size_t{character.joints()});
   puppet_character_pose pose{};
   pose.rotations_q30 = rotations.data();
   pose.joint_capacity = character.joints();
   const std::vector<std::size_t> order = formats::replay_order(recording, kRate);
+  std::map<int, std::size_t> per_class;
   std::chrono::duration<double> stepping{0};
-  for (std::size_t f : order) {
-    const puppet_user_frame frame = to_runtime_frame(recording.frames[f]);
-    const auto start = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point first = Clock::now();
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (a.realtime) {
+      std::this_thread::sleep_until(
+          first + std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(static_cast<double>(k) / kRate)));
+    }
+    const puppet_user_frame frame = to_runtime_frame(recording.frames[order[k]]);
+    const auto start = Clock::now();
     const puppet_status status = puppet_step(p, &frame, &pose);
-    stepping += std::chrono::steady_clock::now() - start;
+    stepping += Clock::now() - start;
     if (status != PUPPET_OK) throw std::runtime_error(puppet_status_message(status));
-    recorded.add(pose);
+    const io::CharacterFrame out =
+        character_frame(p, skeleton, pose, static_cast<std::uint32_t>(k), kRate);
+    for (const auto& sink : sinks) sink->add(out);
+    ++per_class[pose.class_index];
   }
-
-  write_motion(a.out, skeleton, recorded, class_names);
-  if (!a.classes.empty()) write_classes_csv(a.classes, recorded.classes(), class_names);
+  for (const auto& sink : sinks) sink->finish();
 
   std::printf("%zu recorded frames -> %zu frames at %.0f fps, %.2f us per frame\n",
               recording.frames.size(), order.size(), kRate,
               order.empty() ? 0.0 : 1e6 * stepping.count() / static_cast<double>(order.size()));
-  std::map<int, std::size_t> per_class;
-  for (int c : recorded.classes()) ++per_class[c];
   for (const auto& [c, n] : per_class) {
-    std::printf("  %-12s %zu frames\n",
-                c >= 0 ? class_names[static_cast<std::size_t>(c)].c_str() : "(no class)", n);
+    const char* name = c >= 0 ? puppet_class_name(p, static_cast<std::uint32_t>(c)) : nullptr;
+    std::printf("  %-12s %zu frames\n", name ? name : "(no class)", n);
   }
-  std::printf("motion: %s%s%s\n", a.out.c_str(),
-              a.classes.empty() ? "" : ", classes: ", a.classes.c_str());
+  print_summary(a, osc);
   return 0;
 }
 
@@ -100,10 +119,16 @@ void add_run(CLI::App& app, int& exit_code) {
                  "User frames: a recording (.rec, .csv) or a Kinect v1 dataset file");
   app.add_option("--out", args->out, "The character's motion: .bvh, .gltf, .glb or .csv");
   app.add_option("--classes", args->classes, "Also write frame,class per frame to this CSV");
+  app.add_option("--osc", args->osc,
+                 "Stream each frame as one OSC bundle over UDP to HOST:PORT (docs/cli.md)");
+  app.add_flag("--realtime", args->realtime,
+               "Send the frames at the model's rate (30 fps), not as fast as they come");
   app.callback([args, &exit_code] {
     if (args->model.empty()) return;  // a subcommand ran, or nothing was asked
-    if (args->recording.empty() || args->out.empty()) {
-      throw CLI::RequiredError("puppet-run MODEL RECORDING --out OUT");
+    if (args->recording.empty()) throw CLI::RequiredError("puppet-run MODEL RECORDING");
+    if (args->out.empty() && args->osc.empty()) {
+      throw CLI::RequiredError(
+          "puppet-run MODEL RECORDING: --out OUT or --osc HOST:PORT (or both)");
     }
     exit_code = run_model(*args);
   });

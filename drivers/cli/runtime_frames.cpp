@@ -9,6 +9,14 @@ namespace puppet::drivers::cli {
 namespace {
 
 constexpr double kQ30 = 1073741824.0;
+constexpr double kQ15 = 32768.0;
+
+// The class's name; "" for -1 (no class).
+std::string class_name(const puppet_instance* instance, int index) {
+  const char* name =
+      index >= 0 ? puppet_class_name(instance, static_cast<std::uint32_t>(index)) : nullptr;
+  return name ? name : "";
+}
 
 bool to_mm(double v, std::int32_t* out) {
   if (!std::isfinite(v) || std::fabs(v) > 2.0e9) return false;
@@ -56,24 +64,31 @@ formats::Skeleton character_skeleton(const puppet_instance* instance, const std:
   return s;
 }
 
-MotionRecorder::MotionRecorder(const formats::Skeleton& skeleton, double fps)
-    : skeleton_(skeleton) {
-  motion_.name = "puppet";
-  motion_.fps = fps;
-  motion_.joint_count = skeleton.size();
-}
-
-void MotionRecorder::add(const puppet_character_pose& pose) {
-  for (std::size_t j = 0; j < skeleton_.size(); ++j) {
+io::CharacterFrame character_frame(const puppet_instance* instance,
+                                   const formats::Skeleton& skeleton,
+                                   const puppet_character_pose& pose, std::uint32_t number,
+                                   double fps) {
+  io::CharacterFrame f;
+  f.number = number;
+  f.time_s = number / fps;
+  for (std::size_t j = 0; j < skeleton.size(); ++j) {
     const std::int32_t* q = pose.rotations_q30 + 4 * j;
-    motion_.rotations.push_back(
-        formats::normalized({q[0] / kQ30, q[1] / kQ30, q[2] / kQ30, q[3] / kQ30}));
-    motion_.translations.push_back(j == 0 ? formats::Vec3{double(pose.root_translation_mm[0]),
-                                                          double(pose.root_translation_mm[1]),
-                                                          double(pose.root_translation_mm[2])}
-                                          : skeleton_.joints[j].offset);
+    f.joints.push_back({skeleton.joints[j].name,
+                        formats::normalized({q[0] / kQ30, q[1] / kQ30, q[2] / kQ30, q[3] / kQ30})});
   }
-  classes_.push_back(pose.class_index);
+  f.root_translation_mm = {double(pose.root_translation_mm[0]), double(pose.root_translation_mm[1]),
+                           double(pose.root_translation_mm[2])};
+  f.class_index = pose.class_index;
+  f.class_name = class_name(instance, pose.class_index);
+  f.user_weight = static_cast<float>(pose.user_weight_q15 / kQ15);
+  puppet_frame_trace trace;
+  if (puppet_trace(instance, &trace) != PUPPET_OK) {
+    throw std::invalid_argument("no trace of the instance");
+  }
+  f.blend_weight = static_cast<float>(trace.fade_weight_q15 / kQ15);
+  f.fading_class_index = trace.fading_class_index;
+  f.fading_class_name = class_name(instance, trace.fading_class_index);
+  return f;
 }
 
 void require_kinect_v1(const formats::Recording& r, const std::string& path) {

@@ -1,11 +1,12 @@
 // Between the data model and the runtime's C types: a user frame in, the character's
-// skeleton and poses out, as the writers (BVH, glTF, CSV) take them.
+// skeleton and output frames out, as the sinks (BVH, glTF, CSV, OSC) take them.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
-#include "model/motion.h"
+#include "io/character_frame.h"
 #include "model/recording.h"
 #include "model/skeleton.h"
 #include "puppet/puppet.h"
@@ -31,19 +32,13 @@ std::string clip_file_bytes(const std::vector<puppet_user_frame>& frames);
 // rotations, end sites.
 formats::Skeleton character_skeleton(const puppet_instance* instance, const std::string& name);
 
-// The character's motion, one pose per step, at the model's frame rate.
-class MotionRecorder {
- public:
-  MotionRecorder(const formats::Skeleton& skeleton, double fps);
-  // Appends the pose the runtime gave (rotations for every joint, root translation).
-  void add(const puppet_character_pose& pose);
-  const formats::Motion& motion() const { return motion_; }
-  const std::vector<int>& classes() const { return classes_; }
-
- private:
-  const formats::Skeleton& skeleton_;
-  formats::Motion motion_;
-  std::vector<int> classes_;
-};
+// The output frame of one step for the sinks (io/motion_sink.h): the pose's rotations from
+// q30 (normalised, as the writers take them) under the skeleton's joint names, its root in
+// mm, the class in force, and the cross-fade the instance's trace reports for that step.
+// `number` counts the steps before it, at `fps`.
+io::CharacterFrame character_frame(const puppet_instance* instance,
+                                   const formats::Skeleton& skeleton,
+                                   const puppet_character_pose& pose, std::uint32_t number,
+                                   double fps);
 
 }  // namespace puppet::drivers::cli

@@ -14,6 +14,9 @@ namespace puppet::drivers::io {
 
 std::vector<std::uint8_t> encode_character_frame(const CharacterFrame& frame) {
   osc::Bundle bundle;
+  bundle.add(osc::Message("/puppet/frame")
+                 .add(static_cast<std::int32_t>(frame.number))
+                 .add(static_cast<float>(frame.time_s)));
   for (const auto& joint : frame.joints) {
     bundle.add(osc::Message("/puppet/joint/" + joint.name)
                    .add(static_cast<float>(joint.rotation.w))
@@ -25,8 +28,14 @@ std::vector<std::uint8_t> encode_character_frame(const CharacterFrame& frame) {
                  .add(static_cast<float>(frame.root_translation_mm.x))
                  .add(static_cast<float>(frame.root_translation_mm.y))
                  .add(static_cast<float>(frame.root_translation_mm.z)));
-  bundle.add(osc::Message("/puppet/class").add(std::string_view(frame.class_name)));
-  bundle.add(osc::Message("/puppet/blend").add(frame.blend_weight));
+  bundle.add(osc::Message("/puppet/class")
+                 .add(std::string_view(frame.class_name))
+                 .add(std::int32_t{frame.class_index}));
+  bundle.add(osc::Message("/puppet/blend")
+                 .add(frame.blend_weight)
+                 .add(std::string_view(frame.fading_class_name))
+                 .add(std::int32_t{frame.fading_class_index}));
+  bundle.add(osc::Message("/puppet/drive").add(frame.user_weight));
   return bundle.encode();
 }
 
@@ -40,14 +49,21 @@ void split_host_port(const std::string& text, std::string& host, std::string& po
   if (host.size() >= 2 && host.front() == '[' && host.back() == ']') {
     host = host.substr(1, host.size() - 2);
   }
-  for (char c : port) {
-    if (c < '0' || c > '9') throw std::invalid_argument("port must be a number: '" + port + "'");
+  // At most 5 digits, so the number fits before its range is checked.
+  const bool digits = port.size() <= 5 && port.find_first_not_of("0123456789") == std::string::npos;
+  const long number = digits ? std::stol(port) : 0;
+  if (number < 1 || number > 65535) {
+    throw std::invalid_argument("'" + text + "': the port must be a number from 1 to 65535");
   }
 }
 
 OscSink::OscSink(const std::string& host_port) {
   std::string host, port;
-  split_host_port(host_port, host, port);
+  try {
+    split_host_port(host_port, host, port);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("OSC target: ") + e.what());
+  }
   addrinfo hints{};
   hints.ai_family = AF_UNSPEC;
   hints.ai_socktype = SOCK_DGRAM;
@@ -74,7 +90,7 @@ OscSink::~OscSink() {
   if (socket_ >= 0) ::close(socket_);
 }
 
-void OscSink::send(const CharacterFrame& frame) {
+void OscSink::add(const CharacterFrame& frame) {
   const std::vector<std::uint8_t> bundle = encode_character_frame(frame);
   if (bundle.size() > 65507) throw std::runtime_error("OSC bundle too large for one UDP datagram");
   const ssize_t n = ::send(socket_, bundle.data(), bundle.size(), MSG_NOSIGNAL);

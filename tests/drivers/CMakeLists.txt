@@ -6,8 +6,12 @@ puppet_add_test(test_driver_protocol SOURCES traffic_edits.cpp test_depth_bits.c
 puppet_add_test(test_driver_mutations SOURCES traffic_edits.cpp test_packet_mutations.cpp
                 LIBS puppet_kinect LABELS drivers)
 puppet_add_test(test_driver_stream SOURCES test_depth_stream.cpp LIBS puppet_kinect LABELS drivers)
-puppet_add_test(test_driver_io SOURCES osc_decode.cpp test_depth_recording.cpp test_osc.cpp
-                test_pipeline.cpp LIBS puppet_driver_io LABELS drivers)
+# The strict OSC decoder: for the OSC tests here and puppet-run's in tests/cli.
+add_library(puppet_osc_decode STATIC osc_decode.cpp)
+target_include_directories(puppet_osc_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(puppet_osc_decode PRIVATE puppet_desktop_options)
+puppet_add_test(test_driver_io SOURCES test_depth_recording.cpp test_osc.cpp test_pipeline.cpp
+                LIBS puppet_driver_io puppet_osc_decode LABELS drivers)
 puppet_add_test(test_driver_cli SOURCES test_cli.cpp LIBS puppet_driver_io LABELS drivers)
 add_dependencies(test_driver_cli puppet-run)
 

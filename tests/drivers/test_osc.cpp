@@ -56,12 +56,18 @@ TEST_CASE("character frames stream over UDP on loopback and decode") {
   const int port = ntohs(addr.sin_port);
 
   io::CharacterFrame frame;
+  frame.number = 41;
+  frame.time_s = 41 / 30.0;
   frame.joints = {{"hip", {1, 0, 0, 0}}, {"tail_1", {0.5, 0.5, -0.5, 0.5}}};
   frame.root_translation_mm = {10.5, -20, 3000};
+  frame.class_index = 1;
   frame.class_name = "wave";
   frame.blend_weight = 0.25f;
+  frame.fading_class_index = 0;
+  frame.fading_class_name = "idle";
+  frame.user_weight = 0.75f;
   io::OscSink sink("127.0.0.1:" + std::to_string(port));
-  for (int i = 0; i < 3; ++i) sink.send(frame);
+  for (int i = 0; i < 3; ++i) sink.add(frame);
   CHECK(sink.sent() == 3);
 
   for (int i = 0; i < 3; ++i) {
@@ -74,19 +80,30 @@ TEST_CASE("character frames stream over UDP on loopback and decode") {
     CHECK(buffer == io::encode_character_frame(frame));
     const auto bundle = test::decode_osc_bundle(buffer);
     CHECK(bundle.time_tag == io::osc::kImmediately);
-    REQUIRE(bundle.messages.size() == 5);
-    CHECK(bundle.messages[0].address == "/puppet/joint/hip");
-    CHECK(bundle.messages[1].address == "/puppet/joint/tail_1");
-    REQUIRE(bundle.messages[1].args.size() == 4);
-    CHECK(std::get<float>(bundle.messages[1].args[0]) == 0.5f);
-    CHECK(std::get<float>(bundle.messages[1].args[2]) == -0.5f);
-    CHECK(bundle.messages[2].address == "/puppet/root");
-    CHECK(std::get<float>(bundle.messages[2].args[0]) == 10.5f);
-    CHECK(std::get<float>(bundle.messages[2].args[2]) == 3000.0f);
-    CHECK(bundle.messages[3].address == "/puppet/class");
-    CHECK(std::get<std::string>(bundle.messages[3].args[0]) == "wave");
-    CHECK(bundle.messages[4].address == "/puppet/blend");
-    CHECK(std::get<float>(bundle.messages[4].args[0]) == 0.25f);
+    REQUIRE(bundle.messages.size() == 7);
+    CHECK(bundle.messages[0].address == "/puppet/frame");
+    REQUIRE(bundle.messages[0].args.size() == 2);
+    CHECK(std::get<std::int32_t>(bundle.messages[0].args[0]) == 41);
+    CHECK(std::get<float>(bundle.messages[0].args[1]) == static_cast<float>(41 / 30.0));
+    CHECK(bundle.messages[1].address == "/puppet/joint/hip");
+    CHECK(bundle.messages[2].address == "/puppet/joint/tail_1");
+    REQUIRE(bundle.messages[2].args.size() == 4);
+    CHECK(std::get<float>(bundle.messages[2].args[0]) == 0.5f);
+    CHECK(std::get<float>(bundle.messages[2].args[2]) == -0.5f);
+    CHECK(bundle.messages[3].address == "/puppet/root");
+    CHECK(std::get<float>(bundle.messages[3].args[0]) == 10.5f);
+    CHECK(std::get<float>(bundle.messages[3].args[2]) == 3000.0f);
+    CHECK(bundle.messages[4].address == "/puppet/class");
+    REQUIRE(bundle.messages[4].args.size() == 2);
+    CHECK(std::get<std::string>(bundle.messages[4].args[0]) == "wave");
+    CHECK(std::get<std::int32_t>(bundle.messages[4].args[1]) == 1);
+    CHECK(bundle.messages[5].address == "/puppet/blend");
+    REQUIRE(bundle.messages[5].args.size() == 3);
+    CHECK(std::get<float>(bundle.messages[5].args[0]) == 0.25f);
+    CHECK(std::get<std::string>(bundle.messages[5].args[1]) == "idle");
+    CHECK(std::get<std::int32_t>(bundle.messages[5].args[2]) == 0);
+    CHECK(bundle.messages[6].address == "/puppet/drive");
+    CHECK(std::get<float>(bundle.messages[6].args[0]) == 0.75f);
   }
   ::close(receiver);
 }
@@ -100,4 +117,11 @@ TEST_CASE("HOST:PORT parsing") {
   CHECK(host == "::1");
   CHECK_THROWS(io::split_host_port("localhost", host, port));
   CHECK_THROWS(io::split_host_port("h:12x", host, port));
+  CHECK_THROWS(io::split_host_port("h:0", host, port));
+  CHECK_THROWS(io::split_host_port("h:65536", host, port));
+  CHECK_THROWS(io::split_host_port("h:0000009000", host, port));
+  io::split_host_port("h:65535", host, port);
+  CHECK(port == "65535");
+  CHECK_THROWS_WITH(io::OscSink("no-such-host.invalid:9000"),
+                    Catch::StartsWith("cannot resolve OSC target no-such-host.invalid:9000"));
 }

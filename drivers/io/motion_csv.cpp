@@ -1,17 +1,12 @@
-#include "motion_csv.h"
+#include "io/motion_csv.h"
 
 #include <cstdio>
 #include <stdexcept>
 
 #include "core/files.h"
 
-namespace puppet::drivers::cli {
+namespace puppet::drivers::io {
 namespace {
-
-std::string class_name(const std::vector<std::string>& names, int c) {
-  return c >= 0 && static_cast<std::size_t>(c) < names.size() ? names[static_cast<std::size_t>(c)]
-                                                              : std::string();
-}
 
 // A name as one CSV field: quoted when it holds a comma, a quote or a line break.
 std::string field(const std::string& text) {
@@ -24,8 +19,7 @@ std::string field(const std::string& text) {
 }  // namespace
 
 void write_motion_csv(const std::string& path, const formats::Skeleton& skeleton,
-                      const formats::Motion& motion, const std::vector<int>& classes,
-                      const std::vector<std::string>& class_names) {
+                      const formats::Motion& motion, const std::vector<std::string>& classes) {
   if (motion.joint_count != skeleton.size() || classes.size() != motion.frame_count()) {
     throw std::invalid_argument("the motion does not belong to the skeleton");
   }
@@ -37,7 +31,7 @@ void write_motion_csv(const std::string& path, const formats::Skeleton& skeleton
   char number[64];
   for (std::size_t f = 0; f < motion.frame_count(); ++f) {
     std::snprintf(number, sizeof number, "%zu,%.6f,", f, static_cast<double>(f) / motion.fps);
-    text += number + field(class_name(class_names, classes[f]));
+    text += number + field(classes[f]);
     const formats::Vec3& root = motion.translation(f, 0);
     std::snprintf(number, sizeof number, ",%.0f,%.0f,%.0f", root.x, root.y, root.z);
     text += number;
@@ -51,13 +45,12 @@ void write_motion_csv(const std::string& path, const formats::Skeleton& skeleton
   formats::write_file_atomic(path, text);
 }
 
-void write_classes_csv(const std::string& path, const std::vector<int>& classes,
-                       const std::vector<std::string>& class_names) {
+void write_classes_csv(const std::string& path, const std::vector<std::string>& classes) {
   std::string text = "frame,class\n";
   for (std::size_t f = 0; f < classes.size(); ++f) {
-    text += std::to_string(f) + "," + field(class_name(class_names, classes[f])) + "\n";
+    text += std::to_string(f) + "," + field(classes[f]) + "\n";
   }
   formats::write_file_atomic(path, text);
 }
 
-}  // namespace puppet::drivers::cli
+}  // namespace puppet::drivers::io

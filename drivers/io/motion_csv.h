@@ -10,14 +10,12 @@
 #include "model/motion.h"
 #include "model/skeleton.h"
 
-namespace puppet::drivers::cli {
+namespace puppet::drivers::io {
 
-// class_names[c] names class c; a frame with class -1 writes an empty class.
+// classes[f] names the class in force in frame f ("" for none).
 void write_motion_csv(const std::string& path, const formats::Skeleton& skeleton,
-                      const formats::Motion& motion, const std::vector<int>& classes,
-                      const std::vector<std::string>& class_names);
+                      const formats::Motion& motion, const std::vector<std::string>& classes);
 
-void write_classes_csv(const std::string& path, const std::vector<int>& classes,
-                       const std::vector<std::string>& class_names);
+void write_classes_csv(const std::string& path, const std::vector<std::string>& classes);
 
-}  // namespace puppet::drivers::cli
+}  // namespace puppet::drivers::io

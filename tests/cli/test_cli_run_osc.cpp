@@ -1,0 +1,301 @@
+// puppet-run MODEL RECORDING --osc HOST:PORT: the real executable streams every output frame
+// as one OSC bundle to a receiver on loopback, and each bundle holds what the CSV writer
+// wrote for that frame (rotations, root, class), plus the cross-fade the runtime reports.
+// And the refusals: no output asked for, a bad HOST:PORT, a host that does not resolve.
+#include <catch2/catch.hpp>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/uio.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli_runner.h"
+#include "core/files.h"
+#include "core/text.h"
+#include "inputs/inputs.h"
+#include "model/joint_sets.h"
+#include "osc_decode.h"
+#include "test_paths.h"
+#include "tiny_model.h"
+
+using namespace puppet;
+using puppet::test::run_tool;
+namespace fs = std::filesystem;
+namespace osc = puppet::drivers::test;
+
+namespace {
+
+// A UDP socket on 127.0.0.1 at a port the kernel picks, read on a thread of its own while
+// puppet-run sends (and with a large buffer besides), so no datagram is dropped.
+class Receiver {
+ public:
+  struct Datagram {
+    std::vector<std::uint8_t> bytes;
+    double arrived_s = 0;  // the kernel's receive time stamp (SO_TIMESTAMPNS), not the thread's
+  };
+
+  Receiver() {
+    socket_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    REQUIRE(socket_ >= 0);
+    const int buffer = 8 << 20;  // the kernel caps it at net.core.rmem_max
+    ::setsockopt(socket_, SOL_SOCKET, SO_RCVBUF, &buffer, sizeof buffer);
+    const int on = 1;
+    REQUIRE(::setsockopt(socket_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) == 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    REQUIRE(::bind(socket_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
+    socklen_t len = sizeof addr;
+    REQUIRE(::getsockname(socket_, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
+    port_ = ntohs(addr.sin_port);
+    thread_ = std::thread([this] { receive(); });
+  }
+  ~Receiver() {
+    stop();
+    ::close(socket_);
+  }
+  Receiver(const Receiver&) = delete;
+  Receiver& operator=(const Receiver&) = delete;
+
+  std::string target() const { return "127.0.0.1:" + std::to_string(port_); }
+
+  // After the sender has exited: everything it sent is queued by then (loopback delivers
+  // within the send call); the thread drains the queue and ends.
+  const std::vector<Datagram>& stop() {
+    stopping_ = true;
+    if (thread_.joinable()) thread_.join();
+    return datagrams_;
+  }
+
+ private:
+  void receive() {
+    std::vector<std::uint8_t> buffer(65536);
+    for (;;) {
+      pollfd p{socket_, POLLIN, 0};
+      const bool last_round = stopping_;
+      if (::poll(&p, 1, last_round ? 0 : 50) == 1) {
+        iovec data{buffer.data(), buffer.size()};
+        alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
+        msghdr message{};
+        message.msg_iov = &data;
+        message.msg_iovlen = 1;
+        message.msg_control = control;
+        message.msg_controllen = sizeof control;
+        const ssize_t n = ::recvmsg(socket_, &message, 0);
+        if (n < 0) continue;
+        Datagram d{{buffer.begin(), buffer.begin() + n}};
+        for (cmsghdr* c = CMSG_FIRSTHDR(&message); c; c = CMSG_NXTHDR(&message, c)) {
+          if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+            timespec t;
+            std::memcpy(&t, CMSG_DATA(c), sizeof t);
+            d.arrived_s = static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+          }
+        }
+        datagrams_.push_back(std::move(d));
+      } else if (last_round) {
+        return;
+      }
+    }
+  }
+
+  int socket_ = -1;
+  int port_ = 0;
+  std::atomic<bool> stopping_{false};
+  std::thread thread_;
+  std::vector<Datagram> datagrams_;
+};
+
+std::string write_tiny_model(const std::string& dir) {
+  const test::ModelBytes bytes = test::tiny_model();
+  const std::string path = dir + "/tiny.puppet";
+  formats::write_file_atomic(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  return path;
+}
+
+// 120 frames at 30 fps: the left forearm down, up from frame 20 to 79 (the tiny model's
+// "wave"), then down again (idle), so the class changes twice and cross-fades each time.
+std::string write_waving_user(const std::string& dir) {
+  formats::Recording r;
+  r.joints = formats::kinect_v1();
+  for (int f = 0; f < 120; ++f) {
+    const bool raised = f >= 20 && f < 80;
+    const puppet_user_frame u = test::standing_user(raised ? 3.14159265 / 2 : -3.14159265 / 2);
+    formats::UserFrame frame;
+    frame.time_s = f / 30.0;
+    for (int j = 0; j < 20; ++j) {
+      frame.position_mm.push_back(
+          {double(u.position_mm[j][0]), double(u.position_mm[j][1]), double(u.position_mm[j][2])});
+      frame.state.push_back(formats::TrackingState::Tracked);
+    }
+    r.frames.push_back(frame);
+  }
+  const std::string path = dir + "/waving.rec";
+  formats::save_user_frames(path, r);
+  return path;
+}
+
+double number(std::string_view field) {
+  return formats::parse_number(field, formats::Location::at_line("motion.csv", 0), "a value");
+}
+
+float arg_f(const osc::OscMessage& m, std::size_t i) {
+  return std::get<float>(m.args.at(i));
+}
+
+}  // namespace
+
+TEST_CASE("puppet-run --osc: one bundle per frame, the CSV's values, the cross-fade") {
+  const std::string dir = test::scratch_dir("cli_run_osc");
+  const std::string model = write_tiny_model(dir);
+  const std::string user = write_waving_user(dir);
+  Receiver receiver;
+  const test::RunResult run = run_tool(
+      "puppet-run", {model, user, "--osc", receiver.target(), "--out", dir + "/motion.csv"});
+  const std::vector<Receiver::Datagram>& got = receiver.stop();
+  INFO(run.out << run.err);
+  REQUIRE(run.exit_code == 0);
+
+  const std::string text = formats::read_file(dir + "/motion.csv");
+  const std::vector<formats::TextLine> lines = formats::split_lines(text);
+  REQUIRE(lines.size() > 100);
+  const std::vector<std::string_view> header = formats::split_fields(lines[0].text, ',');
+  const std::size_t frames = lines.size() - 1;
+  const std::size_t joints = (header.size() - 6) / 4;
+  REQUIRE(joints == 5);
+  REQUIRE(got.size() == frames);  // every frame, none dropped, none twice
+  CHECK_THAT(run.out, Catch::Contains("osc: " + receiver.target() + ", " + std::to_string(frames) +
+                                      " bundles sent\n"));
+
+  std::string last_class, from;  // the previous frame's class; the class the fade left
+  std::size_t switches = 0, since_switch = 0;
+  for (std::size_t f = 0; f < frames; ++f) {
+    INFO("frame " << f);
+    const std::vector<std::string_view> row = formats::split_fields(lines[f + 1].text, ',');
+    REQUIRE(row.size() == header.size());
+    const osc::OscBundle bundle = osc::decode_osc_bundle(got[f].bytes);
+    const std::vector<osc::OscMessage>& m = bundle.messages;
+    REQUIRE(m.size() == joints + 5);
+
+    CHECK(m[0].address == "/puppet/frame");
+    CHECK(std::get<std::int32_t>(m[0].args.at(0)) == static_cast<std::int32_t>(f));
+    CHECK(arg_f(m[0], 1) == Approx(number(row[1])).margin(1e-6));
+    for (std::size_t j = 0; j < joints; ++j) {
+      const std::string_view column = header[6 + 4 * j];  // "<joint>.w"
+      CHECK(m[1 + j].address ==
+            "/puppet/joint/" + std::string(column.substr(0, column.size() - 2)));
+      REQUIRE(m[1 + j].args.size() == 4);
+      // The CSV has 9 decimals of the double; the stream, the float nearest it.
+      for (std::size_t c = 0; c < 4; ++c) {
+        CHECK(std::fabs(arg_f(m[1 + j], c) - number(row[6 + 4 * j + c])) < 1e-7);
+      }
+    }
+    const osc::OscMessage& root = m[1 + joints];
+    CHECK(root.address == "/puppet/root");
+    for (std::size_t c = 0; c < 3; ++c) CHECK(arg_f(root, c) == number(row[3 + c]));
+
+    const osc::OscMessage& klass = m[2 + joints];
+    CHECK(klass.address == "/puppet/class");
+    const std::string name = std::get<std::string>(klass.args.at(0));
+    CHECK(name == row[2]);
+    CHECK(std::get<std::int32_t>(klass.args.at(1)) == (name == "idle" ? 0 : 1));
+
+    // The tiny model cross-fades over 10 frames: the k-th frame after a switch gives the new
+    // class k / 10 (q15, rounded down) against the old one; then the new class alone.
+    if (f > 0 && name != last_class) {
+      ++switches;
+      since_switch = 0;
+      from = last_class;
+    }
+    last_class = name;
+    const osc::OscMessage& blend = m[3 + joints];
+    CHECK(blend.address == "/puppet/blend");
+    if (switches > 0 && ++since_switch < 10) {
+      CHECK(arg_f(blend, 0) == std::floor(32768.0 * since_switch / 10) / 32768);
+      CHECK(std::get<std::string>(blend.args.at(1)) == from);
+      CHECK(std::get<std::int32_t>(blend.args.at(2)) == (from == "idle" ? 0 : 1));
+    } else {
+      CHECK(arg_f(blend, 0) == 1.0f);
+      CHECK(std::get<std::string>(blend.args.at(1)).empty());
+      CHECK(std::get<std::int32_t>(blend.args.at(2)) == -1);
+    }
+    const osc::OscMessage& drive = m[4 + joints];
+    CHECK(drive.address == "/puppet/drive");
+    CHECK(arg_f(drive, 0) >= 0.0f);
+    CHECK(arg_f(drive, 0) <= 1.0f);
+  }
+  CHECK(switches == 2);  // idle -> wave -> idle
+  // Every user joint is tracked throughout: by the end the user drives at full weight.
+  CHECK(arg_f(osc::decode_osc_bundle(got.back().bytes).messages.back(), 0) == 1.0f);
+}
+
+TEST_CASE("puppet-run --osc --realtime: the frames at the model's 30 fps") {
+  const std::string dir = test::scratch_dir("cli_run_osc_realtime");
+  const std::string model = write_tiny_model(dir);
+  const std::string user = write_waving_user(dir);
+  Receiver receiver;
+  const test::RunResult run =
+      run_tool("puppet-run", {model, user, "--osc", receiver.target(), "--realtime"});
+  const std::vector<Receiver::Datagram>& got = receiver.stop();
+  INFO(run.out << run.err);
+  REQUIRE(run.exit_code == 0);
+  REQUIRE(got.size() >= 100);
+  // Frame k leaves k / 30 s after the run's clock starts, never before (sleep_until), late by
+  // a scheduler's delay; unpaced, the whole run takes milliseconds. The kernel stamps each
+  // datagram as it arrives: the sender's pace, whenever the receiving thread gets to it. The
+  // margin of one frame is for frame 0's own delay.
+  const double expected = static_cast<double>(got.size() - 1) / 30;
+  for (std::size_t k = 1; k < got.size(); ++k) {
+    INFO("frame " << k);
+    REQUIRE(got[k].arrived_s - got[0].arrived_s > static_cast<double>(k - 1) / 30);
+  }
+  CHECK(got.back().arrived_s - got[0].arrived_s < expected + 2.0);
+  CHECK_THAT(run.out, !Catch::Contains("motion:"));
+}
+
+TEST_CASE("puppet-run MODEL RECORDING: refused without an output, and with a bad OSC target") {
+  const std::string dir = test::scratch_dir("cli_run_osc_refused");
+  const std::string model = write_tiny_model(dir);
+  const std::string user = write_waving_user(dir);
+
+  const test::RunResult none = run_tool("puppet-run", {model, user});
+  CHECK(none.exit_code != 0);
+  CHECK_THAT(none.err, Catch::Contains("--out OUT or --osc HOST:PORT (or both) is required"));
+  const test::RunResult classes_only =
+      run_tool("puppet-run", {model, user, "--classes", dir + "/classes.csv"});
+  CHECK(classes_only.exit_code != 0);
+  CHECK_THAT(classes_only.err, Catch::Contains("--out OUT or --osc HOST:PORT"));
+  CHECK_FALSE(fs::exists(dir + "/classes.csv"));
+
+  struct Bad {
+    const char* target;
+    const char* message;
+  };
+  for (const Bad& bad :
+       {Bad{"127.0.0.1", "OSC target: expected HOST:PORT, got '127.0.0.1'"},
+        Bad{":9000", "OSC target: expected HOST:PORT, got ':9000'"},
+        Bad{"127.0.0.1:osc", "the port must be a number from 1 to 65535"},
+        Bad{"127.0.0.1:70000", "the port must be a number from 1 to 65535"},
+        Bad{"127.0.0.1:0", "the port must be a number from 1 to 65535"},
+        Bad{"no-such-host.invalid:9000", "cannot resolve OSC target no-such-host.invalid:9000"}}) {
+    INFO(bad.target);
+    const test::RunResult r =
+        run_tool("puppet-run", {model, user, "--osc", bad.target, "--out", dir + "/motion.csv",
+                                "--classes", dir + "/classes.csv"});
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::StartsWith("puppet-run: ") && Catch::Contains(bad.message));
+    CHECK(r.out.empty());  // refused before the run: no summary
+    CHECK_FALSE(fs::exists(dir + "/motion.csv"));
+    CHECK_FALSE(fs::exists(dir + "/classes.csv"));
+  }
+}
