@@ -21,10 +21,15 @@ void FrameAssembler::feed(const std::uint8_t* data, std::size_t length) {
   ++stats_.packets;
   PacketHeader header;
   switch (parse_packet_header(data, length, header)) {
-    case PacketCheck::Empty: ++stats_.zero_length; return;
+    case PacketCheck::Empty:
+      ++stats_.zero_length;
+      return;
     case PacketCheck::TooShort:
-    case PacketCheck::BadMagic: ++stats_.bad_header; return;
-    case PacketCheck::Ok: break;
+    case PacketCheck::BadMagic:
+      ++stats_.bad_header;
+      return;
+    case PacketCheck::Ok:
+      break;
   }
   if (header.stream != layout_.stream) {
     ++stats_.other_stream;

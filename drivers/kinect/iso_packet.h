@@ -9,9 +9,9 @@
 namespace puppet::drivers::kinect {
 
 struct PacketHeader {
-  std::uint8_t stream = 0;    // high nibble of the flag: 0x70 depth, 0x80 video
-  std::uint8_t position = 0;  // low nibble: 1 start, 2 middle, 5 end of frame
-  std::uint8_t sequence = 0;  // +1 per packet per stream, wraps at 256
+  std::uint8_t stream = 0;      // high nibble of the flag: 0x70 depth, 0x80 video
+  std::uint8_t position = 0;    // low nibble: 1 start, 2 middle, 5 end of frame
+  std::uint8_t sequence = 0;    // +1 per packet per stream, wraps at 256
   std::uint32_t timestamp = 0;  // the camera's counter, units undocumented
 };
 

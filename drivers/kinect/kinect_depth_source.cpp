@@ -117,7 +117,9 @@ KinectDepthSource::KinectDepthSource(usb::Bus& bus, LiveSourceOptions options)
   open_and_start();
 }
 
-KinectDepthSource::~KinectDepthSource() { stop(); }
+KinectDepthSource::~KinectDepthSource() {
+  stop();
+}
 
 void KinectDepthSource::open_and_start() {
   std::vector<KinectUnit> units = find_kinects(bus_);
@@ -173,7 +175,8 @@ std::string KinectDepthSource::end_reason() const {
   usb::StreamEnd why;
   std::string detail;
   if (!handler_->ended(why, detail)) return "";
-  if (why == usb::StreamEnd::Disconnected) return "Kinect unplugged during streaming (" + detail + ")";
+  if (why == usb::StreamEnd::Disconnected)
+    return "Kinect unplugged during streaming (" + detail + ")";
   return std::string("depth stream ended: ") + usb::to_string(why) +
          (detail.empty() ? "" : " (" + detail + ")");
 }

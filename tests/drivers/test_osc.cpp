@@ -17,18 +17,21 @@ TEST_CASE("an OSC message: padded address, type tags, big-endian arguments") {
   // The example of the OSC 1.0 spec: "/oscillator/4/frequency" ,f 440.0
   const auto bytes = io::osc::Message("/oscillator/4/frequency").add(440.0f).encode();
   const std::vector<std::uint8_t> expected = {
-      '/', 'o', 's', 'c', 'i', 'l', 'l', 'a', 't', 'o', 'r', '/', '4', '/', 'f', 'r',
-      'e', 'q', 'u', 'e', 'n', 'c', 'y', 0,   ',', 'f', 0,   0,   0x43, 0xdc, 0, 0};
+      '/', 'o', 's', 'c', 'i', 'l', 'l', 'a', 't', 'o', 'r', '/', '4',  '/',  'f', 'r',
+      'e', 'q', 'u', 'e', 'n', 'c', 'y', 0,   ',', 'f', 0,   0,   0x43, 0xdc, 0,   0};
   CHECK(bytes == expected);
   // "/foo" ,iisff 1000 -1 "hello" 1.234 5.678, also from the spec.
   const auto foo = io::osc::Message("/foo")
-                       .add(std::int32_t{1000}).add(std::int32_t{-1})
-                       .add(std::string_view("hello")).add(1.234f).add(5.678f)
+                       .add(std::int32_t{1000})
+                       .add(std::int32_t{-1})
+                       .add(std::string_view("hello"))
+                       .add(1.234f)
+                       .add(5.678f)
                        .encode();
   const std::vector<std::uint8_t> foo_expected = {
-      0x2f, 0x66, 0x6f, 0x6f, 0, 0, 0, 0, 0x2c, 0x69, 0x69, 0x73, 0x66, 0x66, 0, 0,
-      0, 0, 0x03, 0xe8, 0xff, 0xff, 0xff, 0xff, 0x68, 0x65, 0x6c, 0x6c, 0x6f, 0, 0, 0,
-      0x3f, 0x9d, 0xf3, 0xb6, 0x40, 0xb5, 0xb2, 0x2d};
+      0x2f, 0x66, 0x6f, 0x6f, 0,    0,    0,    0,    0x2c, 0x69, 0x69, 0x73, 0x66, 0x66,
+      0,    0,    0,    0,    0x03, 0xe8, 0xff, 0xff, 0xff, 0xff, 0x68, 0x65, 0x6c, 0x6c,
+      0x6f, 0,    0,    0,    0x3f, 0x9d, 0xf3, 0xb6, 0x40, 0xb5, 0xb2, 0x2d};
   CHECK(foo == foo_expected);
   CHECK_THROWS(io::osc::Message("no-slash"));
 }
@@ -37,9 +40,9 @@ TEST_CASE("a bundle: #bundle, time tag, size-prefixed elements") {
   io::osc::Bundle b(0x0102030405060708ull);
   b.add(io::osc::Message("/a").add(std::int32_t{7}));
   const auto bytes = b.encode();
-  const std::vector<std::uint8_t> expected = {'#', 'b', 'u', 'n', 'd', 'l', 'e', 0, 1, 2, 3, 4, 5,
-                                              6, 7, 8, 0, 0, 0, 12, '/', 'a', 0, 0, ',', 'i', 0,
-                                              0, 0, 0, 0, 7};
+  const std::vector<std::uint8_t> expected = {'#', 'b', 'u', 'n', 'd', 'l', 'e', 0, 1,  2,   3,
+                                              4,   5,   6,   7,   8,   0,   0,   0, 12, '/', 'a',
+                                              0,   0,   ',', 'i', 0,   0,   0,   0, 0,  7};
   CHECK(bytes == expected);
 }
 
