@@ -10,12 +10,12 @@ target_link_libraries(test_cli_realdata PRIVATE nlohmann_json::nlohmann_json)
 puppet_add_test(test_cli_fit SOURCES test_cli_fit.cpp cli_runner.cpp LIBS puppet_training_fixtures)
 add_dependencies(test_cli_fit puppet-train)
 # puppet-run on a model (check, and a recording to BVH / glTF / CSV) with the tiny model.
-puppet_add_test(test_cli_run SOURCES test_cli_run.cpp cli_runner.cpp LIBS puppet_formats puppet_tiny_model)
+puppet_add_test(test_cli_run SOURCES test_cli_run.cpp cli_runner.cpp run_inputs.cpp LIBS puppet_formats puppet_tiny_model)
 add_dependencies(test_cli_run puppet-run)
 # puppet-run --osc to a receiver on loopback (on a thread of its own), checked against its
 # CSV; --realtime's pace; the refused targets.
 find_package(Threads REQUIRED)
-puppet_add_test(test_cli_run_osc SOURCES test_cli_run_osc.cpp cli_runner.cpp
+puppet_add_test(test_cli_run_osc SOURCES test_cli_run_osc.cpp cli_runner.cpp run_inputs.cpp
                 LIBS puppet_formats puppet_tiny_model puppet_osc_decode Threads::Threads
                 LABELS drivers)
 add_dependencies(test_cli_run_osc puppet-run)

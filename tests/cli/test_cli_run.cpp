@@ -12,6 +12,7 @@
 #include "core/text.h"
 #include "inputs/inputs.h"
 #include "model/joint_sets.h"
+#include "run_inputs.h"
 #include "test_paths.h"
 #include "tiny_model.h"
 
@@ -21,29 +22,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string write_model(const std::string& dir, const test::ModelBytes& bytes, const char* name) {
-  const std::string path = dir + "/" + name;
-  formats::write_file_atomic(
-      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-  return path;
-}
-
 // 30 frames at 15 fps of a user raising a forearm; frames 10-14 without anybody.
 std::string write_recording(const std::string& dir) {
   formats::Recording r;
   r.joints = formats::kinect_v1();
   for (int f = 0; f < 30; ++f) {
-    const puppet_user_frame u = test::standing_user(0.2 * f);
-    formats::UserFrame frame;
-    frame.time_s = f / 15.0;
-    for (int j = 0; j < 20; ++j) {
-      frame.position_mm.push_back(
-          {double(u.position_mm[j][0]), double(u.position_mm[j][1]), double(u.position_mm[j][2])});
-      const bool away = f >= 10 && f < 15;
-      frame.state.push_back(away ? formats::TrackingState::NotTracked
-                                 : formats::TrackingState::Tracked);
-    }
-    r.frames.push_back(frame);
+    const bool away = f >= 10 && f < 15;
+    r.frames.push_back(test::recording_frame(
+        test::standing_user(0.2 * f), f / 15.0,
+        away ? formats::TrackingState::NotTracked : formats::TrackingState::Tracked));
   }
   const std::string path = dir + "/user.rec";
   formats::save_user_frames(path, r);
@@ -60,7 +47,7 @@ TEST_CASE("puppet-run check: a valid model's summary, and refusals with the runt
   const std::string dir = test::scratch_dir("cli_run_check");
   const test::ModelBytes good = test::tiny_model();
   const test::RunResult ok =
-      run_tool("puppet-run", {"check", write_model(dir, good, "tiny.puppet")});
+      run_tool("puppet-run", {"check", test::write_model_file(dir, good, "tiny.puppet")});
   INFO(ok.out << ok.err);
   CHECK(ok.exit_code == 0);
   CHECK_THAT(ok.out, Catch::Contains("valid puppet model 'tiny puppet', format 1.0") &&
@@ -71,14 +58,14 @@ TEST_CASE("puppet-run check: a valid model's summary, and refusals with the runt
   test::ModelBytes damaged = good;
   damaged[good.size() / 2] ^= 0x40;
   const test::RunResult bad =
-      run_tool("puppet-run", {"check", write_model(dir, damaged, "bad.puppet")});
+      run_tool("puppet-run", {"check", test::write_model_file(dir, damaged, "bad.puppet")});
   CHECK(bad.exit_code == 1);
   CHECK_THAT(bad.err, Catch::Contains("refused: the payload's CRC-32 does not match"));
 
   test::ModelBytes future = good;
   future[8] = 2;
   const test::RunResult v2 =
-      run_tool("puppet-run", {"check", write_model(dir, future, "v2.puppet")});
+      run_tool("puppet-run", {"check", test::write_model_file(dir, future, "v2.puppet")});
   CHECK(v2.exit_code == 1);
   CHECK_THAT(v2.err,
              Catch::Contains("the model is format 2.0; this runtime reads format 1.0 to 1.0"));
@@ -86,7 +73,7 @@ TEST_CASE("puppet-run check: a valid model's summary, and refusals with the runt
 
 TEST_CASE("puppet-run MODEL RECORDING: the motion as CSV, BVH and glTF, the classes per frame") {
   const std::string dir = test::scratch_dir("cli_run_motion");
-  const std::string model = write_model(dir, test::tiny_model(), "tiny.puppet");
+  const std::string model = test::write_model_file(dir, test::tiny_model(), "tiny.puppet");
   const std::string user = write_recording(dir);
   // 30 frames at 15 fps span 29 / 15 s: 59 frames at the model's 30 fps.
   const test::RunResult csv = run_tool(

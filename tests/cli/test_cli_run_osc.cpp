@@ -25,6 +25,7 @@
 #include "inputs/inputs.h"
 #include "model/joint_sets.h"
 #include "osc_decode.h"
+#include "run_inputs.h"
 #include "test_paths.h"
 #include "tiny_model.h"
 
@@ -115,14 +116,6 @@ class Receiver {
   std::vector<Datagram> datagrams_;
 };
 
-std::string write_tiny_model(const std::string& dir) {
-  const test::ModelBytes bytes = test::tiny_model();
-  const std::string path = dir + "/tiny.puppet";
-  formats::write_file_atomic(
-      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-  return path;
-}
-
 // 120 frames at 30 fps: the left forearm down, up from frame 20 to 79 (the tiny model's
 // "wave"), then down again (idle), so the class changes twice and cross-fades each time.
 std::string write_waving_user(const std::string& dir) {
@@ -130,15 +123,9 @@ std::string write_waving_user(const std::string& dir) {
   r.joints = formats::kinect_v1();
   for (int f = 0; f < 120; ++f) {
     const bool raised = f >= 20 && f < 80;
-    const puppet_user_frame u = test::standing_user(raised ? 3.14159265 / 2 : -3.14159265 / 2);
-    formats::UserFrame frame;
-    frame.time_s = f / 30.0;
-    for (int j = 0; j < 20; ++j) {
-      frame.position_mm.push_back(
-          {double(u.position_mm[j][0]), double(u.position_mm[j][1]), double(u.position_mm[j][2])});
-      frame.state.push_back(formats::TrackingState::Tracked);
-    }
-    r.frames.push_back(frame);
+    r.frames.push_back(
+        test::recording_frame(test::standing_user(raised ? 3.14159265 / 2 : -3.14159265 / 2),
+                              f / 30.0, formats::TrackingState::Tracked));
   }
   const std::string path = dir + "/waving.rec";
   formats::save_user_frames(path, r);
@@ -157,7 +144,7 @@ float arg_f(const osc::OscMessage& m, std::size_t i) {
 
 TEST_CASE("puppet-run --osc: one bundle per frame, the CSV's values, the cross-fade") {
   const std::string dir = test::scratch_dir("cli_run_osc");
-  const std::string model = write_tiny_model(dir);
+  const std::string model = test::write_model_file(dir, test::tiny_model(), "tiny.puppet");
   const std::string user = write_waving_user(dir);
   Receiver receiver;
   const test::RunResult run = run_tool(
@@ -241,7 +228,7 @@ TEST_CASE("puppet-run --osc: one bundle per frame, the CSV's values, the cross-f
 
 TEST_CASE("puppet-run --osc --realtime: the frames at the model's 30 fps") {
   const std::string dir = test::scratch_dir("cli_run_osc_realtime");
-  const std::string model = write_tiny_model(dir);
+  const std::string model = test::write_model_file(dir, test::tiny_model(), "tiny.puppet");
   const std::string user = write_waving_user(dir);
   Receiver receiver;
   const test::RunResult run =
@@ -265,7 +252,7 @@ TEST_CASE("puppet-run --osc --realtime: the frames at the model's 30 fps") {
 
 TEST_CASE("puppet-run MODEL RECORDING: refused without an output, and with a bad OSC target") {
   const std::string dir = test::scratch_dir("cli_run_osc_refused");
-  const std::string model = write_tiny_model(dir);
+  const std::string model = test::write_model_file(dir, test::tiny_model(), "tiny.puppet");
   const std::string user = write_waving_user(dir);
 
   const test::RunResult none = run_tool("puppet-run", {model, user});

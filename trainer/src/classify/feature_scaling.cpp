@@ -3,6 +3,16 @@
 #include <stdexcept>
 
 namespace puppet::trainer {
+namespace {
+
+void require_features(const FeatureScaling& scaling, Eigen::Index features) {
+  if (static_cast<std::size_t>(features) != scaling.size()) {
+    throw std::invalid_argument("scaling: " + std::to_string(features) + " features, expected " +
+                                std::to_string(scaling.size()));
+  }
+}
+
+}  // namespace
 
 double FeatureScaling::apply(std::size_t feature, double value) const {
   const double lo = min[feature];
@@ -14,20 +24,14 @@ double FeatureScaling::apply(std::size_t feature, double value) const {
 }
 
 Eigen::VectorXd FeatureScaling::apply(const Eigen::VectorXd& x) const {
-  if (static_cast<std::size_t>(x.size()) != size()) {
-    throw std::invalid_argument("scaling: " + std::to_string(x.size()) + " features, expected " +
-                                std::to_string(size()));
-  }
+  require_features(*this, x.size());
   Eigen::VectorXd out(x.size());
   for (Eigen::Index i = 0; i < x.size(); ++i) out(i) = apply(static_cast<std::size_t>(i), x(i));
   return out;
 }
 
 Eigen::MatrixXd FeatureScaling::apply_rows(const Eigen::MatrixXd& x) const {
-  if (static_cast<std::size_t>(x.cols()) != size()) {
-    throw std::invalid_argument("scaling: " + std::to_string(x.cols()) + " features, expected " +
-                                std::to_string(size()));
-  }
+  require_features(*this, x.cols());
   // Column by column, the storage order: the evaluation scales every fold's whole table.
   Eigen::MatrixXd out(x.rows(), x.cols());
   for (Eigen::Index c = 0; c < x.cols(); ++c) {
