@@ -7,7 +7,7 @@ target_link_libraries(puppet_trainer PUBLIC puppet_formats puppet_runtime Eigen3
                                       PRIVATE Ceres::ceres LibSVM::svm PkgConfig::CAIRO
                                               puppet_desktop_options)
 # One folder per step of the method; each lists its files in sources.cmake.
-foreach(part skeleton matching fit classify training report export)
+foreach(part skeleton matching fit classify training report export tracker)
   include(src/${part}/sources.cmake OPTIONAL)
 endforeach()
 

@@ -3,6 +3,7 @@
 // umockdev answers from a usbmon pcap this test writes (umockdev replays control transfers
 // from pcap; it cannot replay isochronous packets, see the build notes). Runs under
 // umockdev-wrapper; skipped (77) outside it.
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include <umockdev.h>
@@ -55,11 +56,15 @@ std::string hex(const char* spaced) {
 
 std::vector<std::uint8_t> reply(std::uint16_t cmd, std::uint16_t tag,
                                 const std::vector<std::uint8_t>& payload) {
-  std::vector<std::uint8_t> r = {'R', 'B', static_cast<std::uint8_t>(payload.size() / 2), 0,
-                                 static_cast<std::uint8_t>(cmd), 0,
-                                 static_cast<std::uint8_t>(tag & 0xFF),
-                                 static_cast<std::uint8_t>(tag >> 8)};
-  r.insert(r.end(), payload.begin(), payload.end());
+  // Sized once and filled in place: GCC 12 at -O3 takes an insert after an 8-byte
+  // initialiser list for an out-of-bounds copy (-Warray-bounds, a false positive).
+  std::vector<std::uint8_t> r(8 + payload.size());
+  const std::uint8_t header[8] = {'R', 'B', static_cast<std::uint8_t>(payload.size() / 2), 0,
+                                  static_cast<std::uint8_t>(cmd), 0,
+                                  static_cast<std::uint8_t>(tag & 0xFF),
+                                  static_cast<std::uint8_t>(tag >> 8)};
+  std::copy(header, header + 8, r.begin());
+  std::copy(payload.begin(), payload.end(), r.begin() + 8);
   return r;
 }
 
