@@ -47,8 +47,6 @@ constexpr const char* kNames[kPartCount] = {
     "left foot",      "right hip",        "right thigh",       "right shin",
     "right foot"};
 
-double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-
 double squared_distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a, ap = p - a;
   const double len2 = dot(ab, ab);

@@ -3,4 +3,5 @@
 # tracker file's export and its check against the runtime, evaluation against references.
 target_sources(puppet_trainer PRIVATE
   src/tracker/body_parts.cpp
+  src/tracker/real/msr_frames.cpp
 )
