@@ -4,6 +4,7 @@ add_library(puppet_trainer STATIC)
 target_include_directories(puppet_trainer PUBLIC src)
 target_link_libraries(puppet_trainer PUBLIC puppet_formats puppet_runtime Eigen3::Eigen
                                       nlohmann_json::nlohmann_json
+                                      Threads::Threads
                                       PRIVATE Ceres::ceres LibSVM::svm PkgConfig::CAIRO
                                               puppet_desktop_options)
 # One folder per step of the method; each lists its files in sources.cmake.

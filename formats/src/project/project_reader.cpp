@@ -15,6 +15,7 @@
 #include "model/motion.h"
 #include "project/project.h"
 #include "project/project_names.h"
+#include "project/toml_schema.h"
 
 namespace puppet::formats {
 
@@ -22,93 +23,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr long long kMaxFrames = 1000000000;  // bound on any frame number or count
-
-const char* type_name(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::table:
-      return "a table";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a floating-point number";
-    case toml::node_type::boolean:
-      return "a boolean";
-    case toml::node_type::date:
-      return "a date";
-    case toml::node_type::time:
-      return "a time";
-    case toml::node_type::date_time:
-      return "a date-time";
-    default:
-      return "nothing";
-  }
-}
-
-std::size_t line_of(const toml::node& n) {
-  return n.source().begin.line;
-}
-
-std::string shown(std::string_view s) {
-  constexpr std::size_t kShown = 60;
-  std::string out(s.substr(0, kShown));
-  if (s.size() > kShown) out += "...";
-  return "'" + out + "'";
-}
-
-bool has_control_chars(std::string_view s) {
-  return std::any_of(s.begin(), s.end(), [](char c) {
-    auto u = static_cast<unsigned char>(c);
-    return u < 0x20 || u == 0x7f;
-  });
-}
-
-// One table of the file and its key path ("", "user", "class[2]").
-struct Section {
-  const toml::table& table;
-  std::string path;
-
-  std::string key(std::string_view k) const {
-    return path.empty() ? std::string(k) : path + "." + std::string(k);
-  }
-  std::size_t line() const { return line_of(table); }
-};
-
-class Reader {
+class Reader : TomlSchema {
  public:
-  Reader(std::string file, std::string base_dir)
-      : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
+  using TomlSchema::TomlSchema;
 
   Project read(std::string_view text);
 
  private:
-  [[noreturn]] void fail(std::size_t line, const std::string& key,
-                         const std::string& reason) const {
-    throw FormatError(Location::at_line(file_, line ? line : 1),
-                      key.empty() ? reason : key + ": " + reason);
-  }
-
-  void check_keys(const Section& s, std::initializer_list<std::string_view> known) const;
-  const toml::node* get(const Section& s, std::string_view k) const { return s.table.get(k); }
-
-  std::optional<std::string> opt_string(const Section& s, std::string_view k) const;
-  std::string req_string(const Section& s, std::string_view k) const;
-  std::optional<bool> opt_bool(const Section& s, std::string_view k) const;
-  std::optional<long long> opt_integer(const Section& s, std::string_view k, long long min,
-                                       long long max) const;
-  enum class Bound { Positive, NonNegative };
-  std::optional<double> opt_number(const Section& s, std::string_view k, Bound bound) const;
-  int choice(const Section& s, std::string_view k, std::initializer_list<std::string_view> words,
-             int fallback) const;
-  const toml::table* opt_table(const Section& s, std::string_view k) const;
-  std::vector<const toml::table*> table_array(const Section& s, std::string_view k) const;
-  std::vector<std::string> string_array(const Section& s, std::string_view k) const;
-
-  ProjectPath make_path(const std::string& written, const std::string& key, std::size_t line) const;
   ProjectClip make_clip(const std::string& written, const std::string& key, std::size_t line) const;
   std::optional<FrameRange> opt_range(const Section& s, std::string_view k) const;
   std::vector<JointPair> joint_pairs(const Section& s, std::string_view k) const;
@@ -123,167 +44,7 @@ class Reader {
   void read_synthesis(const Section& s, ProjectSynthesis& synthesis) const;
   void read_regression(const Section& s, ProjectRegression& regression) const;
   ClassifierBudget parse_budget(const toml::node& n, const std::string& key) const;
-
-  std::string file_;
-  std::string base_dir_;
 };
-
-void Reader::check_keys(const Section& s, std::initializer_list<std::string_view> known) const {
-  for (auto&& [k, value] : s.table) {
-    std::string_view name = k.str();
-    if (std::find(known.begin(), known.end(), name) != known.end()) continue;
-    std::size_t line = k.source().begin.line ? k.source().begin.line : line_of(value);
-    std::string where = s.path.empty() ? "at the top level" : "in [" + s.path + "]";
-    std::string guess = closest_name(name, known);
-    std::string hint = guess.empty() ? " (known keys: " + join_names(known) + ")"
-                                     : "; did you mean '" + guess + "'?";
-    fail(line, s.key(name), "unknown key " + shown(name) + " " + where + hint);
-  }
-}
-
-std::optional<std::string> Reader::opt_string(const Section& s, std::string_view k) const {
-  const toml::node* n = get(s, k);
-  if (!n) return std::nullopt;
-  if (!n->is_string()) {
-    fail(line_of(*n), s.key(k), std::string("expected a string, found ") + type_name(*n));
-  }
-  return n->as_string()->get();
-}
-
-std::string Reader::req_string(const Section& s, std::string_view k) const {
-  std::optional<std::string> v = opt_string(s, k);
-  if (!v) fail(s.line(), s.key(k), "required key is missing");
-  return *v;
-}
-
-std::optional<bool> Reader::opt_bool(const Section& s, std::string_view k) const {
-  const toml::node* n = get(s, k);
-  if (!n) return std::nullopt;
-  if (!n->is_boolean()) {
-    fail(line_of(*n), s.key(k), std::string("expected true or false, found ") + type_name(*n));
-  }
-  return n->as_boolean()->get();
-}
-
-std::optional<long long> Reader::opt_integer(const Section& s, std::string_view k, long long min,
-                                             long long max) const {
-  const toml::node* n = get(s, k);
-  if (!n) return std::nullopt;
-  if (!n->is_integer()) {
-    fail(line_of(*n), s.key(k), std::string("expected an integer, found ") + type_name(*n));
-  }
-  long long v = n->as_integer()->get();
-  if (v < min || v > max) {
-    std::string range = min == 1 && max >= kMaxFrames   ? "must be positive (at least 1)"
-                        : min == 0 && max >= kMaxFrames ? "must not be negative"
-                                                        : "must lie in [" + std::to_string(min) +
-                                                              ", " + std::to_string(max) + "]";
-    fail(line_of(*n), s.key(k), range + ", found " + std::to_string(v));
-  }
-  return v;
-}
-
-std::optional<double> Reader::opt_number(const Section& s, std::string_view k, Bound bound) const {
-  const toml::node* n = get(s, k);
-  if (!n) return std::nullopt;
-  double v = 0;
-  if (n->is_integer()) {
-    v = static_cast<double>(n->as_integer()->get());
-  } else if (n->is_floating_point()) {
-    v = n->as_floating_point()->get();
-  } else {
-    fail(line_of(*n), s.key(k), std::string("expected a number, found ") + type_name(*n));
-  }
-  if (!std::isfinite(v) || std::fabs(v) > kMaxMagnitude) {
-    fail(line_of(*n), s.key(k), "must be a finite number of magnitude at most 1e9");
-  }
-  if (bound == Bound::Positive && !(v > 0)) {
-    fail(line_of(*n), s.key(k), "must be positive (> 0), found " + std::to_string(v));
-  }
-  if (bound == Bound::NonNegative && v < 0) {
-    fail(line_of(*n), s.key(k), "must not be negative, found " + std::to_string(v));
-  }
-  return v;
-}
-
-int Reader::choice(const Section& s, std::string_view k,
-                   std::initializer_list<std::string_view> words, int fallback) const {
-  std::optional<std::string> v = opt_string(s, k);
-  if (!v) return fallback;
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    if (*v == *(words.begin() + i)) return static_cast<int>(i);
-  }
-  std::string guess = closest_name(*v, words);
-  fail(line_of(*get(s, k)), s.key(k),
-       "unknown value " + shown(*v) + " (expected one of: " + join_names(words) + ")" +
-           (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
-}
-
-const toml::table* Reader::opt_table(const Section& s, std::string_view k) const {
-  const toml::node* n = get(s, k);
-  if (!n) return nullptr;
-  if (!n->is_table()) {
-    fail(line_of(*n), s.key(k),
-         "expected a table ([" + std::string(k) + "]), found " + type_name(*n));
-  }
-  return n->as_table();
-}
-
-std::vector<const toml::table*> Reader::table_array(const Section& s, std::string_view k) const {
-  std::vector<const toml::table*> out;
-  const toml::node* n = get(s, k);
-  if (!n) return out;
-  if (n->is_table()) {
-    fail(line_of(*n), s.key(k),
-         "write [[" + s.key(k) + "]] (one per entry), not [" + s.key(k) + "]");
-  }
-  if (!n->is_array()) {
-    fail(line_of(*n), s.key(k),
-         std::string("expected [[") + std::string(k) + "]] tables, found " + type_name(*n));
-  }
-  std::size_t i = 0;
-  for (const toml::node& e : *n->as_array()) {
-    if (!e.is_table()) {
-      fail(line_of(e), s.key(k) + "[" + std::to_string(i) + "]",
-           std::string("expected a table, found ") + type_name(e));
-    }
-    out.push_back(e.as_table());
-    ++i;
-  }
-  return out;
-}
-
-std::vector<std::string> Reader::string_array(const Section& s, std::string_view k) const {
-  std::vector<std::string> out;
-  const toml::node* n = get(s, k);
-  if (!n) return out;
-  if (!n->is_array()) {
-    fail(line_of(*n), s.key(k),
-         std::string("expected an array of strings, found ") + type_name(*n));
-  }
-  std::size_t i = 0;
-  for (const toml::node& e : *n->as_array()) {
-    std::string key = s.key(k) + "[" + std::to_string(i++) + "]";
-    if (!e.is_string())
-      fail(line_of(e), key, std::string("expected a string, found ") + type_name(e));
-    out.push_back(e.as_string()->get());
-  }
-  return out;
-}
-
-ProjectPath Reader::make_path(const std::string& written, const std::string& key,
-                              std::size_t line) const {
-  if (written.empty()) fail(line, key, "the path is empty");
-  if (has_control_chars(written)) fail(line, key, "the path contains control characters");
-  ProjectPath p;
-  p.as_written = written;
-  fs::path given(written);
-  p.resolved = (given.is_absolute() || base_dir_.empty() ? given : fs::path(base_dir_) / given)
-                   .lexically_normal()
-                   .string();
-  p.source = {key, line};
-  return p;
-}
 
 ProjectClip Reader::make_clip(const std::string& written, const std::string& key,
                               std::size_t line) const {
@@ -307,15 +68,15 @@ std::optional<FrameRange> Reader::opt_range(const Section& s, std::string_view k
   const toml::array* a = n->as_array();
   const char* form = "expected [first, last] (two frame numbers, inclusive, from 0)";
   if (!a || a->size() != 2 || !(*a)[0].is_integer() || !(*a)[1].is_integer()) {
-    fail(line_of(*n), s.key(k), form);
+    fail(toml_line(*n), s.key(k), form);
   }
   long long first = (*a)[0].as_integer()->get();
   long long last = (*a)[1].as_integer()->get();
-  if (first < 0 || last < 0 || first > kMaxFrames || last > kMaxFrames) {
-    fail(line_of(*n), s.key(k), "frame numbers must lie in [0, 1000000000]");
+  if (first < 0 || last < 0 || first > kMaxTomlCount || last > kMaxTomlCount) {
+    fail(toml_line(*n), s.key(k), "frame numbers must lie in [0, 1000000000]");
   }
   if (first > last) {
-    fail(line_of(*n), s.key(k),
+    fail(toml_line(*n), s.key(k),
          "first frame " + std::to_string(first) + " is after last frame " + std::to_string(last));
   }
   return FrameRange{static_cast<std::size_t>(first), static_cast<std::size_t>(last)};
@@ -326,16 +87,16 @@ std::vector<JointPair> Reader::joint_pairs(const Section& s, std::string_view k)
   const toml::node* n = get(s, k);
   if (!n) return out;
   const char* form = "expected [[\"UserJoint\", \"CharacterJoint\"], ...]";
-  if (!n->is_array()) fail(line_of(*n), s.key(k), form);
+  if (!n->is_array()) fail(toml_line(*n), s.key(k), form);
   std::size_t i = 0;
   for (const toml::node& e : *n->as_array()) {
     std::string key = s.key(k) + "[" + std::to_string(i++) + "]";
     const toml::array* pair = e.as_array();
     if (!pair || pair->size() != 2 || !(*pair)[0].is_string() || !(*pair)[1].is_string()) {
-      fail(line_of(e), key, std::string(form) + ": each entry is a pair of two joint names");
+      fail(toml_line(e), key, std::string(form) + ": each entry is a pair of two joint names");
     }
-    JointPair p{(*pair)[0].as_string()->get(), (*pair)[1].as_string()->get(), {key, line_of(e)}};
-    if (p.user.empty() || p.character.empty()) fail(line_of(e), key, "a joint name is empty");
+    JointPair p{(*pair)[0].as_string()->get(), (*pair)[1].as_string()->get(), {key, toml_line(e)}};
+    if (p.user.empty() || p.character.empty()) fail(toml_line(e), key, "a joint name is empty");
     out.push_back(std::move(p));
   }
   return out;
@@ -349,18 +110,18 @@ void Reader::read_user(const Section& s, ProjectUser& user) const {
       std::string ext = extension_of(*set);
       if (ext != "bvh" && ext != "gltf" && ext != "glb") {
         std::string guess = closest_name(*set, {"kinect-v1", "kinect-v2"});
-        fail(line_of(*get(s, "joint_set")), s.key("joint_set"),
+        fail(toml_line(*get(s, "joint_set")), s.key("joint_set"),
              "unknown joint set " + shown(*set) +
                  " (expected kinect-v1, kinect-v2 or a skeleton file .bvh/.gltf/.glb)" +
                  (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
       }
-      user.skeleton = make_path(*set, s.key("joint_set"), line_of(*get(s, "joint_set")));
+      user.skeleton = make_path(*set, s.key("joint_set"), toml_line(*get(s, "joint_set")));
     }
   }
   user.mirror = opt_bool(s, "mirror").value_or(user.mirror);
   user.scale_to_mm = opt_number(s, "scale_to_mm", Bound::Positive);
   if (std::optional<std::string> map = opt_string(s, "joint_map")) {
-    user.joint_map = make_path(*map, s.key("joint_map"), line_of(*get(s, "joint_map")));
+    user.joint_map = make_path(*map, s.key("joint_map"), toml_line(*get(s, "joint_map")));
   }
 }
 
@@ -380,17 +141,17 @@ static std::optional<std::string> normal_axis(std::string_view text) {
 void Reader::read_character(const Section& s, ProjectCharacter& c) const {
   check_keys(s, {"file", "scale_to_mm", "exclude", "up", "forward", "head"});
   std::string file = req_string(s, "file");
-  c.file = make_path(file, s.key("file"), line_of(*get(s, "file")));
+  c.file = make_path(file, s.key("file"), toml_line(*get(s, "file")));
   c.scale_to_mm = opt_number(s, "scale_to_mm", Bound::Positive);
   c.exclude = string_array(s, "exclude");
   for (std::size_t i = 0; i < c.exclude.size(); ++i) {
     const toml::node& e = *get(s, "exclude")->as_array()->get(i);
     std::string key = s.key("exclude") + "[" + std::to_string(i) + "]";
-    if (c.exclude[i].empty()) fail(line_of(e), key, "an empty pattern would exclude every joint");
+    if (c.exclude[i].empty()) fail(toml_line(e), key, "an empty pattern would exclude every joint");
     try {
       std::regex compiled(c.exclude[i], std::regex::ECMAScript);
     } catch (const std::regex_error& err) {
-      fail(line_of(e), key,
+      fail(toml_line(e), key,
            "not a valid regular expression " + shown(c.exclude[i]) + ": " + err.what());
     }
   }
@@ -399,17 +160,18 @@ void Reader::read_character(const Section& s, ProjectCharacter& c) const {
     if (!v) continue;
     std::optional<std::string> axis = normal_axis(*v);
     if (!axis) {
-      fail(line_of(*get(s, k)), s.key(k),
+      fail(toml_line(*get(s, k)), s.key(k),
            "expected an axis +X, -X, +Y, -Y, +Z or -Z, found " + shown(*v));
     }
     (std::string_view(k) == "up" ? c.up : c.forward) = *axis;
   }
   if (c.up && c.forward && (*c.up)[1] == (*c.forward)[1]) {
-    fail(line_of(*get(s, "forward")), s.key("forward"),
+    fail(toml_line(*get(s, "forward")), s.key("forward"),
          "forward " + *c.forward + " is not perpendicular to up " + *c.up);
   }
   c.head = opt_string(s, "head");
-  if (c.head && c.head->empty()) fail(line_of(*get(s, "head")), s.key("head"), "empty joint name");
+  if (c.head && c.head->empty())
+    fail(toml_line(*get(s, "head")), s.key("head"), "empty joint name");
 }
 
 void Reader::read_matching(const Section& s, ProjectMatching& m, const ProjectUser& user) const {
@@ -418,7 +180,7 @@ void Reader::read_matching(const Section& s, ProjectMatching& m, const ProjectUs
   if (const toml::node* w = get(s, "weights")) {
     if (w->is_string()) {
       if (w->as_string()->get() != "auto") {
-        fail(line_of(*w), s.key("weights"),
+        fail(toml_line(*w), s.key("weights"),
              "expected \"auto\" or a table {ori = 1, bet = 1, per = 1}, found " +
                  shown(w->as_string()->get()));
       }
@@ -430,11 +192,12 @@ void Reader::read_matching(const Section& s, ProjectMatching& m, const ProjectUs
       m.w_bet = opt_number(ws, "bet", Bound::NonNegative).value_or(1);
       m.w_per = opt_number(ws, "per", Bound::NonNegative).value_or(1);
       if (m.w_ori + m.w_bet + m.w_per <= 0) {
-        fail(line_of(*w), s.key("weights"), "at least one weight must be positive");
+        fail(toml_line(*w), s.key("weights"), "at least one weight must be positive");
       }
     } else {
-      fail(line_of(*w), s.key("weights"),
-           std::string("expected \"auto\" or a table {ori, bet, per}, found ") + type_name(*w));
+      fail(
+          toml_line(*w), s.key("weights"),
+          std::string("expected \"auto\" or a table {ori, bet, per}, found ") + toml_type_name(*w));
     }
   }
   m.min_similarity = opt_number(s, "min_similarity", Bound::NonNegative).value_or(0);
@@ -481,8 +244,8 @@ ProjectPair Reader::read_pair(const Section& s) const {
   p.source = {s.path, s.line()};
   std::string user = req_string(s, "user");
   std::string character = req_string(s, "character");
-  p.user = make_clip(user, s.key("user"), line_of(*get(s, "user")));
-  p.character = make_clip(character, s.key("character"), line_of(*get(s, "character")));
+  p.user = make_clip(user, s.key("user"), toml_line(*get(s, "user")));
+  p.character = make_clip(character, s.key("character"), toml_line(*get(s, "character")));
   p.align = static_cast<PairAlign>(choice(s, "align", {"resample", "dtw"}, 0));
   p.user_frames = opt_range(s, "user_frames");
   p.character_frames = opt_range(s, "character_frames");
@@ -493,7 +256,7 @@ ClassExample Reader::read_example(const Section& s) const {
   check_keys(s, {"file", "segment", "frames", "subject"});
   ClassExample e;
   std::string file = req_string(s, "file");
-  e.file = make_clip(file, s.key("file"), line_of(*get(s, "file")));
+  e.file = make_clip(file, s.key("file"), toml_line(*get(s, "file")));
   e.segment = opt_string(s, "segment").value_or("");
   e.frames = opt_range(s, "frames");
   e.subject = opt_string(s, "subject").value_or("");
@@ -506,33 +269,34 @@ ProjectClass Reader::read_class(const Section& s) const {
   c.source = {s.path, s.line()};
   c.name = req_string(s, "name");
   if (c.name.empty() || has_control_chars(c.name)) {
-    fail(line_of(*get(s, "name")), s.key("name"), "a class name must be non-empty text");
+    fail(toml_line(*get(s, "name")), s.key("name"), "a class name must be non-empty text");
   }
   if (std::optional<std::string> clip = opt_string(s, "clip"); clip && !clip->empty()) {
-    c.clip = make_clip(*clip, s.key("clip"), line_of(*get(s, "clip")));
+    c.clip = make_clip(*clip, s.key("clip"), toml_line(*get(s, "clip")));
   }
   c.idle = opt_bool(s, "idle").value_or(false);
   if (c.idle && c.clip) {
-    fail(line_of(*get(s, "clip")), s.key("clip"),
+    fail(toml_line(*get(s, "clip")), s.key("clip"),
          "an idle class triggers no clip (it plays the rest or idle pose): remove the clip "
          "or set idle = false");
   }
   if (const toml::node* list = get(s, "examples")) {
     if (!list->is_array()) {
-      fail(line_of(*list), s.key("examples"),
-           std::string("expected an array of files, found ") + type_name(*list));
+      fail(toml_line(*list), s.key("examples"),
+           std::string("expected an array of files, found ") + toml_type_name(*list));
     }
     std::size_t i = 0;
     for (const toml::node& e : *list->as_array()) {
       std::string key = s.key("examples") + "[" + std::to_string(i++) + "]";
       if (e.is_string()) {
         ClassExample example;
-        example.file = make_clip(e.as_string()->get(), key, line_of(e));
+        example.file = make_clip(e.as_string()->get(), key, toml_line(e));
         c.examples.push_back(std::move(example));
       } else if (e.is_table()) {
         c.examples.push_back(read_example(Section{*e.as_table(), key}));
       } else {
-        fail(line_of(e), key, std::string("expected a file or a table, found ") + type_name(e));
+        fail(toml_line(e), key,
+             std::string("expected a file or a table, found ") + toml_type_name(e));
       }
     }
   }
@@ -559,23 +323,23 @@ ClassifierBudget Reader::parse_budget(const toml::node& n, const std::string& ke
     return b;
   }
   if (n.is_integer()) {
-    if (n.as_integer()->get() <= 0) fail(line_of(n), key, "a budget must be positive");
+    if (n.as_integer()->get() <= 0) fail(toml_line(n), key, "a budget must be positive");
     b.kind = ClassifierBudget::Kind::Bytes;
     b.limit = static_cast<std::uint64_t>(n.as_integer()->get());
     return b;
   }
-  if (!n.is_string()) fail(line_of(n), key, std::string(forms) + ", found " + type_name(n));
+  if (!n.is_string()) fail(toml_line(n), key, std::string(forms) + ", found " + toml_type_name(n));
   std::string text;
   for (char ch : n.as_string()->get()) {
     if (ch != ' ' && ch != '\t')
       text += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   }
-  Location where = Location::at_line(file_, line_of(n));
+  Location where = Location::at_line(file_, toml_line(n));
   auto number = [&](std::string_view digits) {
     try {
       return parse_integer(digits, where, "the budget", 1, 1000000000000LL);
     } catch (const FormatError& e) {
-      fail(line_of(n), key, e.reason());
+      fail(toml_line(n), key, e.reason());
     }
   };
   for (std::string_view prefix : {"support_vectors*dims<=", "dims*support_vectors<="}) {
@@ -599,16 +363,16 @@ ClassifierBudget Reader::parse_budget(const toml::node& n, const std::string& ke
       return b;
     }
   }
-  fail(line_of(n), key, std::string(forms) + ", found " + shown(n.as_string()->get()));
+  fail(toml_line(n), key, std::string(forms) + ", found " + shown(n.as_string()->get()));
 }
 
 void Reader::read_classifier(const Section& s, ProjectClassifier& c) const {
   check_keys(s, {"window", "budget", "switch_frames", "rejection_margin", "kernel", "C", "gamma",
                  "cross_validation", "folds", "still_ends"});
-  c.window = static_cast<std::size_t>(opt_integer(s, "window", 1, kMaxFrames).value_or(30));
+  c.window = static_cast<std::size_t>(opt_integer(s, "window", 1, kMaxTomlCount).value_or(30));
   if (const toml::node* b = get(s, "budget")) c.budget = parse_budget(*b, s.key("budget"));
   c.switch_frames =
-      static_cast<std::size_t>(opt_integer(s, "switch_frames", 1, kMaxFrames).value_or(3));
+      static_cast<std::size_t>(opt_integer(s, "switch_frames", 1, kMaxTomlCount).value_or(3));
   c.rejection_margin = opt_number(s, "rejection_margin", Bound::NonNegative).value_or(0.1);
   c.kernel = static_cast<SvmKernel>(choice(s, "kernel", {"rbf", "linear"}, 0));
   c.c = opt_number(s, "C", Bound::Positive);
@@ -623,10 +387,11 @@ void Reader::read_regression(const Section& s, ProjectRegression& r) const {
   check_keys(s, {"drivers", "forms", "folds"});
   if (get(s, "forms")) {
     r.forms = string_array(s, "forms");
-    if (r.forms.empty()) fail(line_of(*get(s, "forms")), s.key("forms"), "give at least one form");
+    if (r.forms.empty())
+      fail(toml_line(*get(s, "forms")), s.key("forms"), "give at least one form");
     for (const std::string& form : r.forms) {
       if (form != "paper" && form != "centred" && form != "affine") {
-        fail(line_of(*get(s, "forms")), s.key("forms"),
+        fail(toml_line(*get(s, "forms")), s.key("forms"),
              "unknown form " + shown(form) + " (known: paper, centred, affine)");
       }
     }
@@ -635,26 +400,26 @@ void Reader::read_regression(const Section& s, ProjectRegression& r) const {
   const toml::node* list = get(s, "drivers");
   if (!list) return;
   if (!list->is_array()) {
-    fail(line_of(*list), s.key("drivers"),
+    fail(toml_line(*list), s.key("drivers"),
          std::string("expected an array of { joint, channel, user } tables, found ") +
-             type_name(*list));
+             toml_type_name(*list));
   }
   std::size_t i = 0;
   for (const toml::node& e : *list->as_array()) {
     std::string key = s.key("drivers") + "[" + std::to_string(i++) + "]";
     if (!e.is_table()) {
-      fail(line_of(e), key,
-           std::string("expected a { joint, channel, user } table, found ") + type_name(e));
+      fail(toml_line(e), key,
+           std::string("expected a { joint, channel, user } table, found ") + toml_type_name(e));
     }
     Section d{*e.as_table(), key};
     check_keys(d, {"joint", "channel", "user"});
     RegressionDriver driver;
-    driver.source = {key, line_of(e)};
+    driver.source = {key, toml_line(e)};
     driver.joint = req_string(d, "joint");
     driver.channel = req_string(d, "channel");
     driver.user = req_string(d, "user");
     if (driver.channel != "x" && driver.channel != "y" && driver.channel != "z") {
-      fail(line_of(*get(d, "channel")), d.key("channel"),
+      fail(toml_line(*get(d, "channel")), d.key("channel"),
            "expected \"x\", \"y\" or \"z\" (a component of the joint's rotation vector), found " +
                shown(driver.channel));
     }
@@ -672,34 +437,29 @@ void Reader::read_regression(const Section& s, ProjectRegression& r) const {
 void Reader::read_synthesis(const Section& s, ProjectSynthesis& y) const {
   check_keys(s, {"crossfade_frames", "ease_frames"});
   y.crossfade_frames =
-      static_cast<std::size_t>(opt_integer(s, "crossfade_frames", 0, kMaxFrames).value_or(10));
+      static_cast<std::size_t>(opt_integer(s, "crossfade_frames", 0, kMaxTomlCount).value_or(10));
   y.ease_frames =
-      static_cast<std::size_t>(opt_integer(s, "ease_frames", 0, kMaxFrames).value_or(15));
+      static_cast<std::size_t>(opt_integer(s, "ease_frames", 0, kMaxTomlCount).value_or(15));
 }
 
 Project Reader::read(std::string_view text) {
-  toml::table root;
-  try {
-    root = toml::parse(text, file_);
-  } catch (const toml::parse_error& e) {
-    fail(e.source().begin.line, "", "TOML syntax error: " + std::string(e.description()));
-  }
+  toml::table root = parse(text);
   Section top{root, ""};
   check_keys(top, {"format", "version", "name", "user", "character", "matching", "pair",
                    "regression", "class", "classifier", "synthesis"});
   std::string format = req_string(top, "format");
   if (format != "puppet-project") {
-    fail(line_of(*get(top, "format")), "format",
+    fail(toml_line(*get(top, "format")), "format",
          "expected \"puppet-project\", found " + shown(format) + ": not a puppet project file");
   }
   const toml::node* version = get(top, "version");
   if (!version) fail(1, "version", "required key is missing");
   if (!version->is_integer()) {
-    fail(line_of(*version), "version",
-         std::string("expected an integer, found ") + type_name(*version));
+    fail(toml_line(*version), "version",
+         std::string("expected an integer, found ") + toml_type_name(*version));
   }
   if (version->as_integer()->get() != Project::kVersion) {
-    fail(line_of(*version), "version",
+    fail(toml_line(*version), "version",
          "version " + std::to_string(version->as_integer()->get()) +
              " is not supported (this puppet reads version " + std::to_string(Project::kVersion) +
              ")");
@@ -724,14 +484,14 @@ Project Reader::read(std::string_view text) {
   const ProjectClass* idle = nullptr;
   for (std::size_t i = 0; i < classes.size(); ++i) {
     ProjectClass c = read_class(Section{*classes[i], "class[" + std::to_string(i) + "]"});
-    std::size_t name_line = line_of(*classes[i]->get("name"));
+    std::size_t name_line = toml_line(*classes[i]->get("name"));
     if (const ProjectClass* same = p.find_class(c.name)) {
       fail(name_line, c.source.key + ".name",
            "duplicate class name " + shown(c.name) + " (first at line " +
                std::to_string(same->source.line) + ")");
     }
     if (c.idle && idle) {
-      fail(line_of(*classes[i]->get("idle")), c.source.key + ".idle",
+      fail(toml_line(*classes[i]->get("idle")), c.source.key + ".idle",
            "only one class can be idle; " + shown(idle->name) + " already is");
     }
     p.classes.push_back(std::move(c));

@@ -39,13 +39,27 @@ constexpr Bone kBones[] = {
     {kv1::AnkleRight, kv1::FootRight, kFootRight},
 };
 
-constexpr const char* kNames[kPartCount] = {
-    "head",           "left upper torso", "right upper torso", "left lower torso",
-    "right lower torso", "left shoulder", "left upper arm",    "left forearm",
-    "left hand",      "right shoulder",   "right upper arm",   "right forearm",
-    "right hand",     "left hip",         "left thigh",        "left shin",
-    "left foot",      "right hip",        "right thigh",       "right shin",
-    "right foot"};
+constexpr const char* kNames[kPartCount] = {"head",
+                                            "left upper torso",
+                                            "right upper torso",
+                                            "left lower torso",
+                                            "right lower torso",
+                                            "left shoulder",
+                                            "left upper arm",
+                                            "left forearm",
+                                            "left hand",
+                                            "right shoulder",
+                                            "right upper arm",
+                                            "right forearm",
+                                            "right hand",
+                                            "left hip",
+                                            "left thigh",
+                                            "left shin",
+                                            "left foot",
+                                            "right hip",
+                                            "right thigh",
+                                            "right shin",
+                                            "right foot"};
 
 double squared_distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a, ap = p - a;
@@ -71,12 +85,18 @@ std::string_view part_name(int part) {
 
 int mirrored_part(int part) {
   switch (part) {
-    case kHead: return kHead;
-    case kTorsoUpperLeft: return kTorsoUpperRight;
-    case kTorsoUpperRight: return kTorsoUpperLeft;
-    case kTorsoLowerLeft: return kTorsoLowerRight;
-    case kTorsoLowerRight: return kTorsoLowerLeft;
-    default: break;
+    case kHead:
+      return kHead;
+    case kTorsoUpperLeft:
+      return kTorsoUpperRight;
+    case kTorsoUpperRight:
+      return kTorsoUpperLeft;
+    case kTorsoLowerLeft:
+      return kTorsoLowerRight;
+    case kTorsoLowerRight:
+      return kTorsoLowerLeft;
+    default:
+      break;
   }
   if (part >= kShoulderLeft && part <= kHandLeft) return part + 4;
   if (part >= kShoulderRight && part <= kHandRight) return part - 4;
@@ -88,13 +108,13 @@ int mirrored_part(int part) {
 std::array<std::uint8_t, 3> part_colour(int part) {
   // Hand-picked: each left part a warm tone, its right counterpart the matching cool one.
   static constexpr std::uint8_t kColours[kPartCount][3] = {
-      {200, 200, 200},  // head
-      {240, 170, 60},  {60, 170, 240},   // upper torso L, R
-      {200, 120, 40},  {40, 120, 200},   // lower torso L, R
-      {250, 210, 80},  {230, 110, 60},  {240, 60, 60},  {255, 0, 120},   // left arm
-      {80, 210, 250},  {60, 110, 230},  {60, 60, 240},  {0, 200, 160},   // right arm
-      {180, 150, 40},  {220, 80, 20},   {160, 40, 40},  {120, 0, 60},    // left leg
-      {40, 150, 180},  {20, 80, 220},   {40, 40, 160},  {0, 90, 110}};   // right leg
+      {200, 200, 200},                                                // head
+      {240, 170, 60},  {60, 170, 240},                                // upper torso L, R
+      {200, 120, 40},  {40, 120, 200},                                // lower torso L, R
+      {250, 210, 80},  {230, 110, 60}, {240, 60, 60}, {255, 0, 120},  // left arm
+      {80, 210, 250},  {60, 110, 230}, {60, 60, 240}, {0, 200, 160},  // right arm
+      {180, 150, 40},  {220, 80, 20},  {160, 40, 40}, {120, 0, 60},   // left leg
+      {40, 150, 180},  {20, 80, 220},  {40, 40, 160}, {0, 90, 110}};  // right leg
   if (part < 0 || part >= kPartCount) return {0, 0, 0};
   return {kColours[part][0], kColours[part][1], kColours[part][2]};
 }

@@ -19,23 +19,23 @@
 namespace puppet::trainer::tracker {
 
 enum BodyPart : std::uint8_t {
-  kHead,              // ShoulderCenter - Head
-  kTorsoUpperLeft,    // Spine - ShoulderCenter, left half
-  kTorsoUpperRight,   // ... right half
-  kTorsoLowerLeft,    // HipCenter - Spine, left half
-  kTorsoLowerRight,   // ... right half
-  kShoulderLeft,      // ShoulderCenter - ShoulderLeft
-  kUpperArmLeft,      // ShoulderLeft - ElbowLeft
-  kForearmLeft,       // ElbowLeft - WristLeft
-  kHandLeft,          // WristLeft - HandLeft
+  kHead,             // ShoulderCenter - Head
+  kTorsoUpperLeft,   // Spine - ShoulderCenter, left half
+  kTorsoUpperRight,  // ... right half
+  kTorsoLowerLeft,   // HipCenter - Spine, left half
+  kTorsoLowerRight,  // ... right half
+  kShoulderLeft,     // ShoulderCenter - ShoulderLeft
+  kUpperArmLeft,     // ShoulderLeft - ElbowLeft
+  kForearmLeft,      // ElbowLeft - WristLeft
+  kHandLeft,         // WristLeft - HandLeft
   kShoulderRight,
   kUpperArmRight,
   kForearmRight,
   kHandRight,
-  kHipLeft,           // HipCenter - HipLeft
-  kThighLeft,         // HipLeft - KneeLeft
-  kShinLeft,          // KneeLeft - AnkleLeft
-  kFootLeft,          // AnkleLeft - FootLeft
+  kHipLeft,    // HipCenter - HipLeft
+  kThighLeft,  // HipLeft - KneeLeft
+  kShinLeft,   // KneeLeft - AnkleLeft
+  kFootLeft,   // AnkleLeft - FootLeft
   kHipRight,
   kThighRight,
   kShinRight,

@@ -92,8 +92,8 @@ std::vector<DepthSkeletonPair> find_msr_pairs(const std::string& depth_dir,
   return pairs;
 }
 
-DepthScaleFit fit_depth_scale(const std::vector<DepthSkeletonPair>& pairs, const DepthCamera& camera,
-                              int frame_step) {
+DepthScaleFit fit_depth_scale(const std::vector<DepthSkeletonPair>& pairs,
+                              const DepthCamera& camera, int frame_step) {
   // Normal equations of z = s * v + d.
   double sv = 0, svv = 0, sz = 0, svz = 0, szz = 0;
   std::size_t n = 0;
@@ -101,7 +101,8 @@ DepthScaleFit fit_depth_scale(const std::vector<DepthSkeletonPair>& pairs, const
   for (const auto& pair : pairs) {
     const LoadedPair l = load_pair(pair);
     const std::size_t w = l.depth.width, h = l.depth.height;
-    for (std::size_t f = 0; f < l.skeleton.frames.size(); f += static_cast<std::size_t>(frame_step)) {
+    for (std::size_t f = 0; f < l.skeleton.frames.size();
+         f += static_cast<std::size_t>(frame_step)) {
       const auto& frame = l.skeleton.frames[f];
       if (frame.state[kHead] != formats::TrackingState::Tracked) continue;
       const formats::Vec3& p = frame.position_mm[kHead];
@@ -162,7 +163,8 @@ std::vector<LabelledFrame> read_msr_frames(const DepthSkeletonPair& pair, const 
       if (z <= 0 || z >= 65535) continue;
       const auto mm = static_cast<std::uint16_t>(std::lround(z));
       out.depth_mm[i] = mm;
-      const formats::Vec3 p = camera.point_at(static_cast<double>(i % w), static_cast<double>(i / w), mm);
+      const formats::Vec3 p =
+          camera.point_at(static_cast<double>(i % w), static_cast<double>(i / w), mm);
       out.part[i] = label_point(p, out.joints);
     }
     out.source = pair.stem + "#" + std::to_string(f);

@@ -45,8 +45,8 @@ struct DepthScaleFit {
 };
 // Least squares over the head joints (confidence >= 0.5) of every `frame_step`-th frame of
 // the pairs, against the median value of the 3 x 3 pixels around the joint's projection.
-DepthScaleFit fit_depth_scale(const std::vector<DepthSkeletonPair>& pairs, const DepthCamera& camera,
-                              int frame_step);
+DepthScaleFit fit_depth_scale(const std::vector<DepthSkeletonPair>& pairs,
+                              const DepthCamera& camera, int frame_step);
 
 struct RealFrameOptions {
   double mm_per_count = kMsrMillimetresPerCount;

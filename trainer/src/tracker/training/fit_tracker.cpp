@@ -1,0 +1,115 @@
+#include "tracker/training/fit_tracker.h"
+
+#include <chrono>
+#include <set>
+#include <stdexcept>
+
+#include "tracker/forest/training_set.h"
+#include "tracker/forest/tree_builder.h"
+
+namespace puppet::trainer::tracker {
+namespace {
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+ForestOptions forest_options(const formats::TrackerRecipe& r) {
+  ForestOptions o;
+  o.trees = r.forest.trees;
+  o.max_depth = r.forest.max_depth;
+  o.min_samples_split = r.forest.min_samples_split;
+  o.min_samples_leaf = r.forest.min_samples_leaf;
+  o.candidates = r.forest.candidates;
+  o.thresholds = r.forest.thresholds;
+  o.subset = r.forest.subset;
+  o.max_offset_mm = r.forest.max_offset_mm;
+  o.zero_v_share = r.forest.zero_v_share;
+  o.bag_share = r.forest.bag_share;
+  o.seed = r.seed;
+  o.threads = r.threads;
+  for (std::size_t j = 0; j < 20; ++j) {
+    o.vote_radius_mm[j] = j < 3 ? r.votes.radius_torso_mm
+                                : (j == 3 ? r.votes.radius_head_mm : r.votes.radius_limb_mm);
+  }
+  o.vote_bandwidth_mm = r.votes.bandwidth_mm;
+  o.min_vote_weight = r.votes.min_weight;
+  o.max_votes_per_leaf = r.votes.max_per_leaf;
+  return o;
+}
+
+DepthCamera camera_of(const formats::TrackerRecipe& r) {
+  DepthCamera c;
+  c.focal_px = r.camera.focal_px;
+  c.center_x = r.camera.center_x;
+  c.center_y = r.camera.center_y;
+  return c;
+}
+
+// The frames of `batch` and, when asked, their mirror images, into the set.
+void add_batch(TrainingSet& set, std::vector<LabelledFrame> batch, bool mirror,
+               const DepthCamera& camera, const SamplingOptions& sampling, const Random& random) {
+  if (mirror) {
+    const std::size_t n = batch.size();
+    for (std::size_t i = 0; i < n; ++i) batch.push_back(mirrored(batch[i], camera.center_x));
+  }
+  add_frames(set, batch, camera, sampling, random);
+}
+
+}  // namespace
+
+TrackerFit fit_tracker(const formats::TrackerRecipe& recipe, const ProgressFn& progress) {
+  TrackerFit fit;
+  TrackerFitReport& rep = fit.report;
+  const DepthCamera camera = camera_of(recipe);
+  SamplingOptions sampling;
+  sampling.pixels_per_part = recipe.sampling.pixels_per_part;
+  sampling.pixels_per_frame = recipe.sampling.pixels_per_frame;
+  const Random root(recipe.seed);
+  const Random sample_stream = root.fork(1);
+  TrainingSet set;
+  const auto t0 = std::chrono::steady_clock::now();
+
+  if (recipe.real.present) {
+    const std::set<int> subjects(recipe.real.subjects.begin(), recipe.real.subjects.end());
+    const auto pairs =
+        find_msr_pairs(recipe.real.depth.resolved, recipe.real.skeletons.resolved, subjects);
+    if (pairs.empty()) {
+      throw std::invalid_argument(
+          recipe.real.depth.source.key + " (line " + std::to_string(recipe.real.depth.source.line) +
+          "): no depth map with a skeleton twin in " + recipe.real.depth.resolved);
+    }
+    RealFrameOptions options;
+    options.frame_step = recipe.real.frame_step;
+    if (recipe.real.mm_per_count) {
+      options.mm_per_count = *recipe.real.mm_per_count;
+      rep.scale.mm_per_count = options.mm_per_count;
+    } else {
+      report(progress, "tracker data: measuring the real depth's scale", 0, pairs.size());
+      rep.scale = fit_depth_scale(pairs, camera, 5);
+      rep.scale_fitted = true;
+      options.mm_per_count = rep.scale.mm_per_count;
+    }
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      report(progress, "tracker data: real depth", i, pairs.size());
+      std::vector<LabelledFrame> frames = read_msr_frames(pairs[i], camera, options);
+      rep.real_frames += frames.size();
+      add_batch(set, std::move(frames), recipe.real.mirror, camera, sampling, sample_stream);
+    }
+    rep.real_sequences = pairs.size();
+  }
+  if (recipe.synthetic.present) {
+    throw std::invalid_argument("[synthetic]: synthetic training data is not in this build yet");
+  }
+  rep.samples = set.samples.size();
+  rep.seconds_data = since(t0);
+  if (set.samples.empty()) throw std::invalid_argument("the recipe's data gave no person pixels");
+
+  const auto t1 = std::chrono::steady_clock::now();
+  fit.forest = train_forest(set, forest_options(recipe), progress);
+  rep.seconds_forest = since(t1);
+  fit.contents = export_forest(fit.forest, recipe, camera, &rep.exported);
+  return fit;
+}
+
+}  // namespace puppet::trainer::tracker
