@@ -8,10 +8,11 @@
 add_library(puppet_runtime_objects OBJECT
   src/version.cpp
 )
-# One folder per room: fixed (Q-format math), model (the file, validated in place), jobs
-# (one per step of a frame), instance (the C API and the frame's orchestration). Each lists
-# its files in sources.cmake.
-foreach(part fixed model jobs instance)
+# One folder per room: fixed (Q-format math), container (the header, section table and
+# checksum every file shares), model (the file, validated in place), jobs (one per step of a
+# frame), instance (the C API and the frame's orchestration), tracker (depth to skeleton: its
+# file, its per-frame jobs and its C API). Each lists its files in sources.cmake.
+foreach(part fixed container model jobs instance tracker)
   include(src/${part}/sources.cmake OPTIONAL)
 endforeach()
 target_include_directories(puppet_runtime_objects PUBLIC include PRIVATE src)

@@ -2,8 +2,10 @@
 
 #include <string.h>
 
+#include "container/open_container.h"
 #include "instance/workspace_layout.h"
 #include "model/open_model.h"
+#include "model/section_specs.h"
 
 namespace puppet::rt {
 namespace {
@@ -45,7 +47,8 @@ void fill_model_info(const model::ModelView& m, puppet_model_info* info) {
 void fill_refused_info(const void* bytes, size_t size, const model::Problem& problem,
                        puppet_model_info* info) {
   start(info);
-  const model::HeaderSummary h = model::read_header_summary(bytes, size);
+  const container::HeaderSummary h =
+      container::read_header_summary(model::model_container(), bytes, size);
   info->format_major = h.major;
   info->format_minor = h.minor;
   info->model_bytes = h.total_size;

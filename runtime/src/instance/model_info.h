@@ -2,7 +2,7 @@
 #pragma once
 
 #include "model/model_view.h"
-#include "model/problem.h"
+#include "model/open_model.h"
 #include "puppet/puppet.h"
 
 namespace puppet::rt {

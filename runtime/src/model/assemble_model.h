@@ -1,20 +1,17 @@
-// The model file's container, written: header, section table, the sections on 8-byte
-// boundaries with zero padding, and the payload's CRC-32. The one writer of the layout that
-// open_model reads; the trainer's export fills the sections' records and calls it (so does a
-// test that needs a model without the trainer). No heap: the caller gives the buffer.
+// The model file's container, written (container/assemble_container.h with the model's
+// magic, version and limits): the trainer's export fills the sections' records and calls it
+// (so does a test that needs a model without the trainer). No heap: the caller gives the
+// buffer.
 #pragma once
 
 #include <stddef.h>
 #include <stdint.h>
 
+#include "container/assemble_container.h"
+
 namespace puppet::rt::model {
 
-struct SectionInput {
-  uint32_t id;
-  const void* data;  // `size` bytes of records (may be nullptr when size is 0)
-  uint32_t size;
-  uint32_t count;
-};
+using container::SectionInput;
 
 // The model's total size for these sections, in this order; 0 when there are more than
 // kMaxSections or the total would pass kMaxModelBytes.

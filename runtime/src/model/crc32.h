@@ -1,14 +1,11 @@
-// CRC-32 as zlib, PNG and Ethernet define it (reflected polynomial 0xEDB88320, initial value
-// and final XOR 0xFFFFFFFF): the model file's payload checksum. The runtime cannot use the
-// formats room's copy (it depends on nothing), so the trainer uses this one when it writes.
+// The model's payload checksum is the container's (container/crc32.h); this name stays for
+// the code that reseals or checks model bytes by it (the trainer's export check, the tests).
 #pragma once
 
-#include <stddef.h>
-#include <stdint.h>
+#include "container/crc32.h"
 
 namespace puppet::rt::model {
 
-// The CRC of `size` bytes. Pass a previous result as `crc` to continue over more bytes.
-uint32_t crc32(const uint8_t* bytes, size_t size, uint32_t crc = 0);
+using container::crc32;
 
 }  // namespace puppet::rt::model

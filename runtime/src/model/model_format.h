@@ -1,5 +1,6 @@
-// The model file's fixed layout: header, section table, section ids and the records of the
-// sections the model room owns (settings, strings, skeleton, classes). models/FORMAT.md is
+// The model file's fixed layout: the container's header and section table
+// (container/container_format.h), section ids and the records of the sections the model room
+// owns (settings, strings, skeleton, classes). models/FORMAT.md is
 // the specification; this header is its code and must say the same. The jobs' parameter
 // records (runtime/src/jobs/*.h) are stored as they lay them out, zero-copy.
 //
@@ -10,6 +11,8 @@
 
 #include <stddef.h>
 #include <stdint.h>
+
+#include "container/container_format.h"
 
 namespace puppet::rt::model {
 
@@ -22,33 +25,14 @@ constexpr uint8_t kMagic[8] = {'P', 'U', 'P', 'P', 'E', 'T', 'M', 'D'};
 constexpr uint16_t kFormatMajor = 1;
 constexpr uint16_t kFormatMinor = 0;
 
-// The model's bytes must start on this boundary (every record's alignment divides it).
-constexpr size_t kModelAlignment = 8;
-constexpr uint32_t kSectionAlignment = 8;
+// The container (header, section table, alignment) is the one every puppet file shares.
+using container::FileHeader;
+using container::SectionEntry;
+constexpr size_t kModelAlignment = container::kAlignment;
+constexpr uint32_t kSectionAlignment = container::kSectionAlignment;
 // Far above any real model (the goal is 32 KB); keeps every offset sum inside uint32.
 constexpr uint32_t kMaxModelBytes = 1u << 24;
 constexpr uint16_t kMaxSections = 64;
-
-struct FileHeader {
-  uint8_t magic[8];
-  uint16_t version_major;
-  uint16_t version_minor;
-  uint32_t total_size;     // bytes of the whole model, header included
-  uint32_t payload_crc32;  // CRC-32 (IEEE 802.3) of bytes [sizeof(FileHeader), total_size)
-  uint16_t section_count;
-  uint16_t header_size;  // sizeof(FileHeader)
-  uint32_t flags;        // none defined: 0
-  uint32_t reserved;     // 0
-};
-static_assert(sizeof(FileHeader) == 32, "header layout");
-
-struct SectionEntry {
-  uint32_t id;      // SectionId
-  uint32_t offset;  // from the start of the model; a multiple of kSectionAlignment
-  uint32_t size;    // bytes of the section's content (padding after it not counted)
-  uint32_t count;   // records in the section (each section's meaning: FORMAT.md)
-};
-static_assert(sizeof(SectionEntry) == 16, "section entry layout");
 
 // Section ids. A section appears at most once; which are required: FORMAT.md, "Sections".
 enum SectionId : uint32_t {

@@ -19,12 +19,7 @@
 
 namespace puppet::rt::model {
 
-// One section's bytes as the table gives them (data is nullptr when the section is absent).
-struct SectionBytes {
-  const uint8_t* data = nullptr;
-  uint32_t size = 0;
-  uint32_t count = 0;
-};
+using container::SectionBytes;
 
 // One clip, as ClipSampleJob takes it.
 struct ClipView {

@@ -1,25 +1,24 @@
 #include "model/open_model.h"
 
 #include "model/opening.h"
+#include "model/section_specs.h"
 
 namespace puppet::rt::model {
 
 bool open_model(const void* bytes, size_t size, ModelView* view, Problem* problem) {
-  if (!bytes || !view || !problem) {
-    if (problem) problem->refuse(PUPPET_ERROR_NULL_ARGUMENT).add("no model given");
-    return false;
-  }
-  if ((reinterpret_cast<uintptr_t>(bytes) & (kModelAlignment - 1)) != 0) {
-    problem->refuse(PUPPET_ERROR_MISALIGNED)
-        .add("the model's bytes must start on an 8-byte boundary");
+  if (!problem) return false;
+  if (!view) {
+    problem->refuse(PUPPET_ERROR_NULL_ARGUMENT).add("no model given");
     return false;
   }
   Opening o;
-  o.bytes = static_cast<const uint8_t*>(bytes);
   o.problem = problem;
+  if (!container::open_container(model_container(), bytes, size, &o.file, problem)) return false;
+  o.view.bytes = o.file.bytes;
+  o.view.header = o.file.header;
+  o.view.table = o.file.table;
   // Each check may rely on everything the ones before it accepted.
-  const bool ok = check_header(o, size) && check_checksum(o) && check_section_table(o) &&
-                  check_strings(o) && check_settings(o) && check_skeleton(o) && check_clips(o) &&
+  const bool ok = check_strings(o) && check_settings(o) && check_skeleton(o) && check_clips(o) &&
                   check_classes(o) && check_user_bones(o) && check_regression(o) &&
                   check_synthesis(o) && check_classifier(o);
   if (!ok) return false;

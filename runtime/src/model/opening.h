@@ -4,18 +4,18 @@
 
 #include <stdint.h>
 
+#include "container/open_container.h"
 #include "model/model_view.h"
-#include "model/problem.h"
+#include "model/open_model.h"
 
 namespace puppet::rt::model {
 
 struct Opening {
-  const uint8_t* bytes = nullptr;
-  uint32_t total_size = 0;  // accepted by the header check: total_size <= the buffer's size
-  ModelView view;           // filled step by step
+  container::Container file;  // opened: the header, the table, every section inside the file
+  ModelView view;             // filled step by step
   Problem* problem = nullptr;
 
-  // The section with this id (data nullptr when absent). Only after the table check.
+  // The section with this id (data nullptr when absent).
   SectionBytes section(uint32_t id) const;
   // The section, which must be there with `count` records; refuses otherwise.
   bool require(uint32_t id, uint32_t count, SectionBytes* out);
@@ -29,10 +29,8 @@ struct Opening {
 };
 
 // Each returns false (with the problem filled) at the first thing wrong. open_model runs
-// them in this order; each relies on what the ones before it accepted.
-bool check_header(Opening& o, size_t buffer_size);
-bool check_checksum(Opening& o);
-bool check_section_table(Opening& o);
+// them in this order, after the container's checks; each relies on what the ones before it
+// accepted.
 bool check_strings(Opening& o);
 bool check_settings(Opening& o);
 bool check_skeleton(Opening& o);  // skeleton, rest rotations

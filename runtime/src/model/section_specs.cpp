@@ -1,5 +1,7 @@
 #include "model/section_specs.h"
 
+#include "container/open_container.h"
+
 #include "jobs/clip_sample_job.h"
 #include "jobs/regression_job.h"
 #include "jobs/synthesis_job.h"
@@ -24,18 +26,23 @@ constexpr SectionSpec kSpecs[] = {
     {kSectionClassifier, "classifier", 0, 1},
 };
 
+constexpr container::ContainerFormat kModelContainer = {
+    kMagic,       "PUPPETMD",   "model",
+    kFormatMajor, kFormatMinor, kMaxModelBytes,
+    kMaxSections, kSpecs,       sizeof kSpecs / sizeof kSpecs[0]};
+
 }  // namespace
 
+const container::ContainerFormat& model_container() {
+  return kModelContainer;
+}
+
 const SectionSpec* find_section_spec(uint32_t id) {
-  for (const SectionSpec& spec : kSpecs) {
-    if (spec.id == id) return &spec;
-  }
-  return nullptr;
+  return container::find_section_spec(kModelContainer, id);
 }
 
 const char* section_name(uint32_t id) {
-  const SectionSpec* spec = find_section_spec(id);
-  return spec ? spec->name : "unknown";
+  return container::section_name(kModelContainer, id);
 }
 
 }  // namespace puppet::rt::model

@@ -1,18 +1,18 @@
-// What the section table may hold: each known section id, its name (for messages) and the
-// size of its records. The generic checks (open_model.cpp) use it to refuse unknown ids and
-// to hold every fixed-record section to size == count * record size.
+// What the model's section table may hold: each known section id, its name (for messages)
+// and the size of its records, and the model's container format (magic, versions, limits)
+// that open_model and assemble_model hand to the container code.
 #pragma once
 
 #include <stdint.h>
 
+#include "container/container_format.h"
+
 namespace puppet::rt::model {
 
-struct SectionSpec {
-  uint32_t id;
-  const char* name;
-  uint32_t record_size;  // 0: records of their own shape (checked by the section's check)
-  uint32_t max_count;
-};
+using container::SectionSpec;
+
+// The model's container: PUPPETMD, format 1.0, at most 64 sections and 16 MiB.
+const container::ContainerFormat& model_container();
 
 // nullptr for an id this format version does not define.
 const SectionSpec* find_section_spec(uint32_t id);

@@ -1,11 +1,9 @@
-# The model file read in place: layout (model_format.h), validation (open_model.h and the
-# check_*.cpp it runs in order) and the typed view of a valid model (model_view.h).
+# The model file read in place: layout (model_format.h), validation (open_model.h: the
+# container's checks, then the check_*.cpp it runs in order) and the typed view of a valid
+# model (model_view.h).
 target_sources(puppet_runtime_objects PRIVATE
-  ${CMAKE_CURRENT_LIST_DIR}/crc32.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/problem.cpp
   ${CMAKE_CURRENT_LIST_DIR}/section_specs.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/check_header.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/check_table.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/opening.cpp
   ${CMAKE_CURRENT_LIST_DIR}/check_strings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/check_settings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/check_skeleton.cpp

@@ -1,6 +1,6 @@
-#include "model/crc32.h"
+#include "container/crc32.h"
 
-namespace puppet::rt::model {
+namespace puppet::rt::container {
 namespace {
 
 // The CRC of each 4-bit value: two lookups per byte keep the table at 64 bytes (a 256-entry
@@ -21,4 +21,4 @@ uint32_t crc32(const uint8_t* bytes, size_t size, uint32_t crc) {
   return ~c;
 }
 
-}  // namespace puppet::rt::model
+}  // namespace puppet::rt::container

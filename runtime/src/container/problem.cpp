@@ -1,6 +1,6 @@
-#include "model/problem.h"
+#include "container/problem.h"
 
-namespace puppet::rt::model {
+namespace puppet::rt::container {
 
 Problem& Problem::refuse(puppet_status why) {
   status = why;
@@ -38,4 +38,4 @@ Problem& Problem::add_signed(int32_t value) {
   return add(0u - static_cast<uint32_t>(value));
 }
 
-}  // namespace puppet::rt::model
+}  // namespace puppet::rt::container
