@@ -1,20 +1,14 @@
 #include "instance/workspace_layout.h"
 
 #include "instance/instance.h"
+#include "jobs/workspace_planner.h"
 
 namespace puppet::rt {
 namespace {
 
-// Hands out 8-byte aligned pieces in order. Every count is at most 0xFFFF records of at most
-// a few hundred bytes, so every total stays far inside uint32.
-struct Planner {
-  uint32_t next = 0;
-  uint32_t take(uint32_t bytes) {
-    const uint32_t at = next;
-    next = (next + bytes + 7u) & ~7u;
-    return at;
-  }
-};
+// Every count is at most 0xFFFF records of at most a few hundred bytes, so every total stays
+// far inside uint32.
+using Planner = WorkspacePlanner;
 
 template <typename T>
 uint32_t bytes(uint32_t count) {

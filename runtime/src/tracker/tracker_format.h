@@ -70,7 +70,7 @@ struct TrackerSettings {
   uint16_t bone_tolerance_q15;     // relative deviation from a measured bone length accepted
   uint16_t max_tree_depth;         // no root-to-leaf path is longer (nodes), 1..32
   uint16_t flags;                  // none defined: 0
-  uint32_t reserved[3];            // 0
+  uint32_t reserved[2];            // 0
 };
 static_assert(sizeof(TrackerSettings) == 64, "tracker settings layout");
 
@@ -103,10 +103,9 @@ static_assert(sizeof(TreeEntry) == 16, "tree entry layout");
 //
 // The split at working pixel p (col, row) of depth z mm (a person pixel):
 //   scale_q16 = (focal_q16 + z / 2) / z                       (integer division)
-//   probe(o)  = (col + ((o[0] * scale_q16 + 32768) >> 16), row + ((o[1] * scale_q16 + 32768) >> 16))
-//   D(q)      = the depth at q when q is inside the image and a person pixel, else probe_far_mm
-//   f         = D(probe(u)) - D(probe(v))
-//   f < threshold_mm: left, else right.
+//   probe(o)  = (col + ((o[0] * scale_q16 + 32768) >> 16), row + ((o[1] * scale_q16 + 32768) >>
+//   16)) D(q)      = the depth at q when q is inside the image and a person pixel, else
+//   probe_far_mm f         = D(probe(u)) - D(probe(v)) f < threshold_mm: left, else right.
 // u, v are millimetres in the plane of p (columns right, rows down), |u|, |v| <= 4000; the
 // shift is arithmetic (floor).
 constexpr uint16_t kNodeLeaf = 1u << 0;
@@ -133,7 +132,8 @@ static_assert(sizeof(TreeLeaf) == 8, "tree leaf layout");
 // kSectionVotes: 8 bytes. A pixel that reaches the leaf votes for `joint` at its surface
 // point plus offset_mm (camera space: +X the sensor's left, +Y up, +Z away from the sensor),
 // with weight weight_q8 (1..255). The surface point of working pixel (col, row), depth z:
-//   x = round((col * 2^16 - center_x_q16) * z / focal_q16), y = round((center_y_q16 - row * 2^16) * z / focal_q16)
+//   x = round((col * 2^16 - center_x_q16) * z / focal_q16), y = round((center_y_q16 - row * 2^16) *
+//   z / focal_q16)
 struct JointVote {
   int16_t offset_mm[3];
   uint8_t joint;      // 0..19, increasing within a leaf

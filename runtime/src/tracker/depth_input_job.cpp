@@ -1,0 +1,78 @@
+#include "tracker/depth_input_job.h"
+
+#include "tracker/tracker_format.h"
+
+namespace puppet::rt::tracker {
+namespace {
+
+// A reading as a key whose minimum is the nearest valid one: no reading is 0xFFFF, above any
+// valid depth (max_mm <= 8000).
+struct Reading {
+  const uint16_t* table;  // RAW11: raw -> mm; nullptr for millimetres
+  uint16_t min_mm;
+  uint16_t span;  // max_mm - min_mm
+
+  uint16_t key(uint16_t v) const {
+    if (table) v = v < kRawValues ? table[v] : 0;
+    // One unsigned compare holds v to [min_mm, max_mm]; 0 (no reading) falls below min_mm.
+    return static_cast<uint16_t>(v - min_mm) <= span ? v : 0xFFFF;
+  }
+};
+
+uint16_t depth_of(uint16_t key) {
+  return key == 0xFFFF ? 0 : key;
+}
+
+uint16_t nearest(uint16_t a, uint16_t b) {
+  return a < b ? a : b;
+}
+
+void copy_full(const Reading& r, const uint16_t* in, uint16_t* out) {
+  for (uint32_t i = 0; i < uint32_t{kWidth} * kHeight; ++i) out[i] = depth_of(r.key(in[i]));
+}
+
+void halve(const Reading& r, const uint16_t* in, uint16_t* out) {
+  const uint32_t in_width = 2u * kWidth;
+  for (uint32_t row = 0; row < kHeight; ++row) {
+    const uint16_t* top = in + 2u * row * in_width;
+    const uint16_t* bottom = top + in_width;
+    uint16_t* o = out + row * kWidth;
+    for (uint32_t col = 0; col < kWidth; ++col) {
+      const uint16_t a = nearest(r.key(top[2 * col]), r.key(top[2 * col + 1]));
+      const uint16_t b = nearest(r.key(bottom[2 * col]), r.key(bottom[2 * col + 1]));
+      o[col] = depth_of(nearest(a, b));
+    }
+  }
+}
+
+}  // namespace
+
+bool DepthInputJob::Validate() const {
+  if (!image || !image->pixels || !out.data || out.size < uint32_t{kWidth} * kHeight) return false;
+  const bool full = image->width == kWidth && image->height == kHeight;
+  const bool double_size = image->width == 2 * kWidth && image->height == 2 * kHeight;
+  if (!full && !double_size) return false;
+  if (image->format != PUPPET_DEPTH_MM && image->format != PUPPET_DEPTH_RAW11) return false;
+  if (image->format == PUPPET_DEPTH_RAW11 && !image->raw_to_mm && !nominal_raw_to_mm) return false;
+  if (image->reserved0 != 0 || (image->flags & ~PUPPET_DEPTH_BACKGROUND_REMOVED) != 0) return false;
+  return min_mm >= 1 && min_mm <= max_mm;
+}
+
+bool DepthInputJob::Run() const {
+  if (!Validate()) return false;
+  Reading r;
+  r.table = nullptr;
+  if (image->format == PUPPET_DEPTH_RAW11) {
+    r.table = image->raw_to_mm ? image->raw_to_mm : nominal_raw_to_mm;
+  }
+  r.min_mm = min_mm;
+  r.span = static_cast<uint16_t>(max_mm - min_mm);
+  if (image->width == kWidth) {
+    copy_full(r, image->pixels, out.data);
+  } else {
+    halve(r, image->pixels, out.data);
+  }
+  return true;
+}
+
+}  // namespace puppet::rt::tracker

@@ -1,0 +1,125 @@
+#include "tracker/forest_job.h"
+
+#include "fixed/bits.h"
+#include "tracker/tracker_math.h"
+
+namespace puppet::rt::tracker {
+namespace {
+
+// One sample's place in the image and its probe scale.
+struct Pixel {
+  int32_t col, row;
+  int32_t scale_q16;  // probe_scale_q16 at its depth
+};
+
+// The depth a probe reads: the person's depth at p + o * scale (rounded), probe_far outside.
+inline int32_t probe(const uint16_t* depth, uint16_t far, const Pixel& p, const int16_t o[2]) {
+  // |o| <= 4000 and scale <= 327680: the products stay below 2^31.
+  const int32_t col = p.col + shift_right_floor(o[0] * p.scale_q16 + 32768, 16);
+  const int32_t row = p.row + shift_right_floor(o[1] * p.scale_q16 + 32768, 16);
+  if (static_cast<uint32_t>(col) >= kWidth || static_cast<uint32_t>(row) >= kHeight) return far;
+  return depth[row * kWidth + col];
+}
+
+// The leaf the sample reaches in one tree. The opened file's trees are in preorder with
+// every `next` inside its subtree, so the walk ends at a leaf within tree_depth steps.
+const TreeLeaf& walk(const TrackerView& f, const TreeEntry& tree, const uint16_t* depth,
+                     const Pixel& p) {
+  const TreeNode* nodes = f.nodes + tree.first_node;
+  const uint16_t far = f.settings->probe_far_mm;
+  uint32_t i = 0;
+  while (!(nodes[i].flags & kNodeLeaf)) {
+    const TreeNode& n = nodes[i];
+    const int32_t feature = probe(depth, far, p, n.u) - probe(depth, far, p, n.v);
+    i = feature < n.threshold_mm ? i + 1 : n.next;
+  }
+  return f.leaves[tree.first_leaf + nodes[i].next];
+}
+
+// The part with the largest summed share over the leaves reached, the lowest on a tie.
+uint8_t part_of(const TreeLeaf* const* reached, uint32_t trees) {
+  uint8_t best = 0;
+  uint32_t best_sum = 0;
+  for (uint32_t t = 0; t < trees; ++t) {
+    const uint8_t part = reached[t]->part;
+    uint32_t sum = 0;
+    for (uint32_t u = 0; u < trees; ++u) {
+      if (reached[u]->part == part) sum += reached[u]->part_q8;
+    }
+    if (sum > best_sum || (sum == best_sum && part < best)) best = part, best_sum = sum;
+  }
+  return best;
+}
+
+void add_vote(const ForestJob& j, uint32_t joint, const Vote& v) {
+  VoteList& list = j.lists[joint];
+  Vote* buffer = j.votes.data + joint * j.capacity;
+  const uint32_t arrival = list.seen++;
+  if (arrival & list.keep_mask) return;
+  if (list.count == j.capacity) {
+    const uint32_t kept = (list.count + 1) >> 1;
+    for (uint32_t i = 1; i < kept; ++i) buffer[i] = buffer[2 * i];
+    list.count = kept;
+    list.keep_mask = 2 * list.keep_mask + 1;
+    if (arrival & list.keep_mask) return;
+  }
+  buffer[list.count++] = v;
+}
+
+void cast_votes(const ForestJob& j, const TreeLeaf& leaf, const Vec3Mm& surface, uint32_t area) {
+  const JointVote* votes = j.file->votes + leaf.first_vote;
+  for (uint32_t k = 0; k < leaf.vote_count; ++k) {
+    const JointVote& jv = votes[k];
+    Vote v;
+    // Surface points lie within 25.6 m and offsets within 4 m (the settings' and the votes'
+    // checks): each sum fits int16.
+    v.x = static_cast<int16_t>(surface.x + jv.offset_mm[0]);
+    v.y = static_cast<int16_t>(surface.y + jv.offset_mm[1]);
+    v.z = static_cast<int16_t>(surface.z + jv.offset_mm[2]);
+    v.reserved = 0;
+    v.weight = jv.weight_q8 * area;
+    add_vote(j, jv.joint, v);
+  }
+}
+
+}  // namespace
+
+bool ForestJob::Validate() const {
+  if (!file || !file->settings || !person_depth.data ||
+      person_depth.size < uint32_t{kWidth} * kHeight || !samples.usable() || !parts.data ||
+      parts.size < samples.size || !votes.data || capacity == 0 ||
+      votes.size < uint64_t{kJointCount} * capacity || !lists.data || lists.size < kJointCount) {
+    return false;
+  }
+  for (size_t i = 0; i < samples.size; ++i) {
+    if (samples[i] >= uint32_t{kWidth} * kHeight) return false;
+    const uint16_t z = person_depth[samples[i]];
+    if (z < file->settings->min_depth_mm || z > file->settings->max_depth_mm) return false;
+  }
+  return true;
+}
+
+bool ForestJob::Run() const {
+  if (!Validate()) return false;
+  for (uint32_t joint = 0; joint < kJointCount; ++joint) lists[joint] = VoteList{};
+  const TrackerSettings& s = *file->settings;
+  const Camera camera = {s.focal_q16, s.center_x_q16, s.center_y_q16};
+  const TreeLeaf* reached[kMaxTrees];
+  for (size_t k = 0; k < samples.size; ++k) {
+    const uint32_t index = samples[k];
+    const int32_t row = static_cast<int32_t>(pixel_row(index));
+    const int32_t col = static_cast<int32_t>(index) - row * kWidth;
+    const uint32_t z = person_depth[index];
+    const Pixel p = {col, row, probe_scale_q16(camera, z)};
+    for (uint32_t t = 0; t < file->tree_count; ++t) {
+      reached[t] = &walk(*file, file->trees[t], person_depth.data, p);
+    }
+    parts[k] = part_of(reached, file->tree_count);
+    const Vec3Mm surface = surface_point(camera, col, row, static_cast<int32_t>(z));
+    const uint32_t area = (z * z + 8192) >> 14;
+    for (uint32_t t = 0; t < file->tree_count; ++t) cast_votes(*this, *reached[t], surface, area);
+  }
+  return true;
+}
+
+}  // namespace puppet::rt::tracker

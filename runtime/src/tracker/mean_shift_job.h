@@ -1,0 +1,41 @@
+// Each joint's position from its votes: mean shift with a flat kernel of the joint's
+// bandwidth (a ball of radius bandwidth_mm), from up to three seeds (the votes' weighted
+// mean, the heaviest vote, the first on a tie, and the joint's position in the last frame
+// when the caller gives one), each moved to the weighted mean of the votes within the ball
+// until it stops moving or `iterations` moves are made. The mode whose ball holds the most
+// vote weight wins (the earlier seed on a tie).
+//
+// Confidence (q15, 32768 = 1): the share of the joint's vote weight inside the winning ball.
+// A joint whose votes agree scores near 1, one whose votes scatter over the body (an
+// occluded hand, a confused forest) near 0; it is what the tracking states are cut from.
+#pragma once
+
+#include <stdint.h>
+
+#include "fixed/types.h"
+#include "jobs/span.h"
+#include "tracker/tracker_format.h"
+#include "tracker/votes.h"
+
+namespace puppet::rt::tracker {
+
+struct JointMode {
+  Vec3Mm position = {0, 0, 0};
+  uint16_t confidence_q15 = 0;  // 0 when the joint has no votes
+};
+
+struct MeanShiftJob {
+  Span<const Vote> votes;  // kJointCount * capacity, joint-major
+  uint32_t capacity = 0;
+  Span<const VoteList> lists;            // kJointCount
+  const TrackerJoint* joints = nullptr;  // kJointCount: the bandwidths
+  uint16_t iterations = 0;               // >= 1
+  Span<const Vec3Mm> hints;              // kJointCount, or empty: no third seed
+  uint32_t hinted = 0;                   // bit j: hints[j] is a seed for joint j
+  Span<JointMode> modes;                 // out: kJointCount
+
+  bool Validate() const;
+  bool Run() const;
+};
+
+}  // namespace puppet::rt::tracker
