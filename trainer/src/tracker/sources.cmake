@@ -4,3 +4,18 @@
 target_sources(puppet_trainer PRIVATE
   src/tracker/body_parts.cpp
 )
+# The tracker file's one writer and the defaults the trainer and the runtime's tests start
+# from (src/tracker/export/). A library of its own, so that the runtime's tracker tests link
+# it without the trainer's heavy dependencies; it fills the runtime's records
+# (runtime/src/tracker/tracker_format.h), private to the runtime's tree, hence that path.
+# It calls the runtime but does not link it: puppet_trainer links the library, and the tests
+# link the runtime's sources compiled under their sanitizers (cmake/PuppetRuntimeChecked.cmake),
+# which a second, uninstrumented copy on the link line could displace.
+add_library(puppet_tracker_file STATIC
+  src/tracker/export/tracker_file.cpp
+  src/tracker/export/tracker_defaults.cpp
+)
+target_include_directories(puppet_tracker_file PUBLIC src ${PROJECT_SOURCE_DIR}/runtime/include
+                                                      ${PROJECT_SOURCE_DIR}/runtime/src)
+target_link_libraries(puppet_tracker_file PUBLIC puppet_formats PRIVATE puppet_desktop_options)
+target_link_libraries(puppet_trainer PRIVATE puppet_tracker_file)
