@@ -21,12 +21,15 @@ struct Sequence {
     state = state * 1664525u + 1013904223u;
     return static_cast<uint32_t>((uint64_t{state} * n) >> 32);
   }
+  // An index below n, the low ones likelier (below a uniform one): the points are gathered
+  // from the bottom row up, and the floor is what the lowest rows see.
+  uint32_t low(uint32_t n) { return below(below(n) + 1); }
 };
 
 uint32_t gather(const uint16_t* background, const Camera& camera, Vec3Mm* points) {
   uint32_t n = 0;
   for (uint32_t r = 0; r < kRows; ++r) {
-    const uint32_t row = kFirstRow + r * kRowStep;
+    const uint32_t row = kFirstRow + (kRows - 1 - r) * kRowStep;  // from the bottom up
     for (uint32_t c = 0; c < kCols; ++c) {
       const uint32_t col = kFirstCol + c * kColStep;
       const uint16_t z = background[row * kWidth + col];
@@ -68,14 +71,18 @@ bool upward_normal(const Vec3Mm& a, const Vec3Mm& b, const Vec3Mm& c, Vec3Q30* o
   return true;
 }
 
-uint32_t count_inliers(const Vec3Mm* points, uint32_t n, const Vec3Q30& normal, int64_t offset_q30,
-                       int64_t band_q30) {
-  uint32_t inliers = 0;
+// How well the plane fits the points: each point within the band scores the band less its
+// distance (mm), so a plane through the floor beats a tilted one that still has the floor
+// inside its band (and a few points of the wall besides).
+uint64_t fit_score(const Vec3Mm* points, uint32_t n, const Vec3Q30& normal, int64_t offset_q30,
+                   uint32_t band_mm) {
+  uint64_t score = 0;
   for (uint32_t i = 0; i < n; ++i) {
     const int64_t h = dot_q30(normal, points[i]) - offset_q30;
-    if (h <= band_q30 && h >= -band_q30) ++inliers;
+    const uint64_t distance = static_cast<uint64_t>(h < 0 ? -h : h) >> 30;  // |h| < 2^62
+    if (distance < band_mm) score += band_mm - distance;
   }
-  return inliers;
+  return score;
 }
 
 // The plane in image terms (floor_plane.h): n . P = z * (n_x (col 2^16 - cx) / f
@@ -104,36 +111,38 @@ bool FloorFitJob::Run() const {
   if (n < kFloorMinInliers) return true;
   const int64_t band_q30 = int64_t{band_mm} << 30;
   Sequence sequence;
-  uint32_t best = 0;
+  uint64_t best = 0;
   Vec3Q30 best_normal = {0, 0, 0};
   int64_t best_offset_q30 = 0;
   for (uint32_t t = 0; t < kFloorTries; ++t) {
-    const Vec3Mm& a = points.data[sequence.below(n)];
-    const Vec3Mm& b = points.data[sequence.below(n)];
-    const Vec3Mm& c = points.data[sequence.below(n)];
+    const Vec3Mm& a = points.data[sequence.low(n)];
+    const Vec3Mm& b = points.data[sequence.low(n)];
+    const Vec3Mm& c = points.data[sequence.low(n)];
     Vec3Q30 normal;
     if (!upward_normal(a, b, c, &normal)) continue;
     const int64_t offset_q30 = dot_q30(normal, a);
     if (offset_q30 > -(int64_t{kFloorMinHeightMm} << 30)) continue;  // not below the camera
-    const uint32_t inliers = count_inliers(points.data, n, normal, offset_q30, band_q30);
-    if (inliers > best) {
-      best = inliers;
+    const uint64_t score = fit_score(points.data, n, normal, offset_q30, band_mm);
+    if (score > best) {
+      best = score;
       best_normal = normal;
       best_offset_q30 = offset_q30;
     }
   }
-  if (best < kFloorMinInliers || best < (n >> 3)) return true;  // an eighth of the points
-  // The offset from all the inliers, not the three drawn points alone.
+  // The inliers of the best plane; its offset from all of them, not the three drawn points.
+  uint32_t inliers = 0;
   int64_t sum_mm = 0;
   for (uint32_t i = 0; i < n; ++i) {
     const int64_t h = dot_q30(best_normal, points.data[i]);
-    if (h - best_offset_q30 <= band_q30 && best_offset_q30 - h <= band_q30) {
+    if (best > 0 && h - best_offset_q30 <= band_q30 && best_offset_q30 - h <= band_q30) {
+      ++inliers;
       sum_mm += shift_right_floor(h, 30);
     }
   }
+  if (inliers < kFloorMinInliers || inliers < (n >> 3)) return true;  // an eighth of the points
   plane->valid = true;
   plane->normal = best_normal;
-  plane->offset_mm = divide_signed_rounded(sum_mm, best);
+  plane->offset_mm = divide_signed_rounded(sum_mm, inliers);
   image_terms(camera, plane);
   return true;
 }

@@ -2,11 +2,12 @@
 // shadow, a rug moved, the soles of the person's feet) are not taken for the person.
 //
 // The fit takes the background's lower half on a grid (its points through the surface-point
-// rule), draws kFloorTries triples of them by a fixed integer sequence (the same on every
-// target), and keeps the plane through the triple with the most points within the inlier
-// band, among the planes whose normal is within 45 degrees of the camera's +Y and that lie
-// at least 200 mm below the camera; its offset is then the inliers' mean. Fewer than
-// kFloorMinInliers inliers (or an eighth of the points): no floor.
+// rule, the bottom row first), draws kFloorTries triples of them by a fixed integer sequence
+// (the same on every target) that favours the lowest rows, and keeps the plane through the triple
+// that fits the points best (each point within the inlier band scores the band less its distance),
+// among the planes whose normal is within 45 degrees of the camera's +Y and that lie at least 200
+// mm below the camera; its offset is then the inliers' mean. Fewer than kFloorMinInliers inliers
+// (or an eighth of the points): no floor.
 #pragma once
 
 #include <stdint.h>

@@ -57,8 +57,8 @@ bool foreground_at(const ForegroundJob& j, uint32_t i, const OnFloor& on_floor) 
   }
   bool fg = bg == 0 || uint32_t{z} + j.margin_mm < bg;
   if (fg && on_floor(z)) fg = false;
-  if (fg && !was_person && stable) {
-    if (++j.age[i] >= kAdoptFrames) {  // it stayed: part of the room now
+  if (fg && stable) {
+    if ((!was_person || j.slow_tick) && ++j.age[i] >= kAdoptFrames) {  // part of the room now
       j.background[i] = z;
       j.age[i] = 0;
       fg = false;

@@ -5,9 +5,12 @@
 // out). While learning (the first background_frames frames) it only grows and nothing is
 // foreground. Afterwards it keeps up with the room: a stable reading farther than it by more
 // than margin_mm replaces it at once (what stood there has gone: a chair moved away, or a
-// person who stood there while it was learned), and a pixel that stays foreground without
-// being the person for kAdoptFrames frames in a row becomes background (the chair moved
-// in). The person's pixels are never adopted, however still the person stands.
+// person who stood there while it was learned), and a pixel that stays foreground with a
+// stable reading for kAdoptFrames frames in a row becomes background (the chair moved in).
+// The person's pixels age eight times slower (only on the frames the caller marks
+// `slow_tick`): a visitor standing still keeps their pixels for about a minute, while
+// something taken for the person because it was the nearest piece when nobody was there (a
+// chair pushed in front of the sensor) still fades into the room.
 //
 // A pixel is foreground when it has a reading and the background there has none (nothing in
 // range was ever seen behind it) or is farther by more than margin_mm; then, when there is a
@@ -26,7 +29,7 @@
 
 namespace puppet::rt::tracker {
 
-constexpr uint8_t kAdoptFrames = 240;  // 8 s at 30 frames per second
+constexpr uint8_t kAdoptFrames = 240;  // 8 s at 30 frames per second (the person's: 64 s)
 
 struct ForegroundJob {
   Span<const uint16_t> depth;     // this frame's working image (320 x 240 mm)
@@ -35,7 +38,8 @@ struct ForegroundJob {
   Span<uint8_t> age;              // in/out: frames a pixel has been foreground, not the person
   Span<uint8_t> mask;             // in: the last frame's; out: this frame's foreground
   bool background_removed = false;
-  bool learning = false;  // one of the first background_frames frames
+  bool learning = false;   // one of the first background_frames frames
+  bool slow_tick = false;  // the person's pixels age this frame (every eighth frame)
   uint16_t margin_mm = 0;
   const FloorPlane* floor = nullptr;  // nullptr or not valid: no floor removal
   uint16_t floor_margin_mm = 0;

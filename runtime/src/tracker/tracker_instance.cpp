@@ -50,6 +50,7 @@ void reset_tracker(puppet_tracker* t) {
   memset(t->age, 0, kPixels);
   memset(t->mask, 0, kPixels);
   memset(t->person_depth, 0, 2 * kPixels);
+  t->frames = 0;
   t->current = 0;
   t->background_frames = 0;
   t->floor = FloorPlane{};

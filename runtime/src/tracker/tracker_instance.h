@@ -38,6 +38,7 @@ struct puppet_tracker {
   puppet::rt::Vec3Mm* floor_points;
 
   // State (reset_tracker sets it).
+  uint32_t frames;             // stepped since init or reset (wraps)
   uint32_t current;            // depth[current] is the last step's working image
   uint32_t background_frames;  // frames learned so far (up to the settings' count)
   puppet::rt::tracker::FloorPlane floor;

@@ -49,6 +49,7 @@ void find_foreground(puppet_tracker& t, bool removed) {
   fg.mask = {t.mask, kPixels};
   fg.background_removed = removed;
   fg.learning = learning;
+  fg.slow_tick = (t.frames & 7u) == 7u;
   fg.margin_mm = s.background_margin_mm;
   fg.floor = &t.floor;
   fg.floor_margin_mm = s.floor_margin_mm;
@@ -163,5 +164,6 @@ extern "C" puppet_status puppet_tracker_step(puppet_tracker* pointer,
     t->skeleton = tk::SkeletonState{};
   }
   t->current ^= 1u;
+  ++t->frames;
   return PUPPET_OK;
 }

@@ -6,11 +6,9 @@
 // them, which reach every check after the checksum. A model that still opens must then run.
 #include <catch2/catch.hpp>
 
-#include <cstdio>
-#include <map>
-#include <random>
 #include <vector>
 
+#include "damage_sweep.h"
 #include "model_runs.h"
 #include "puppet/puppet.h"
 #include "tiny_model.h"
@@ -28,27 +26,6 @@ bool refused_cleanly(puppet_status status, const puppet_model_info& info) {
          info.message[0] != '\0';
 }
 
-// One to four bytes changed at random places (each by a non-zero xor).
-void damage(ModelBytes& bytes, std::mt19937_64& random) {
-  const int changes = 1 + static_cast<int>(random() % 4);
-  for (int i = 0; i < changes; ++i) {
-    const std::size_t at = random() % bytes.size();
-    bytes[at] ^= static_cast<std::uint8_t>(1 + random() % 255);
-  }
-}
-
-struct Tally {
-  std::map<int, int> by_status;
-  int opened = 0;
-  void print(const char* what) const {
-    std::printf("%s: opened %d", what, opened);
-    for (const auto& [status, n] : by_status) {
-      std::printf(", %s: %d", puppet_status_message(static_cast<puppet_status>(status)), n);
-    }
-    std::printf("\n");
-  }
-};
-
 }  // namespace
 
 TEST_CASE("every truncation of a valid model is refused as truncated") {
@@ -65,37 +42,27 @@ TEST_CASE("every truncation of a valid model is refused as truncated") {
 
 // kFlips damaged copies of the tiny model (resealed behind a valid checksum when asked):
 // each refused cleanly, or opened and run.
-Tally damage_many(std::uint64_t seed, bool behind_checksum) {
-  const ModelBytes good = test::tiny_model();
-  std::mt19937_64 random(seed);
-  Tally tally;
-  for (int i = 0; i < kFlips; ++i) {
-    ModelBytes bytes = good;
-    damage(bytes, random);
-    if (behind_checksum) test::reseal(bytes);
+test::DamageTally damage_many(std::uint64_t seed, bool behind_checksum) {
+  const auto check = [](const ModelBytes& bytes) {
     puppet_model_info info;
     const puppet_status status = puppet_model_check(bytes.data(), bytes.size(), &info);
-    if (status == PUPPET_OK) {
-      ++tally.opened;
-      test::run_frames(bytes);
-    } else {
-      INFO(info.message);
-      REQUIRE(refused_cleanly(status, info));
-      ++tally.by_status[status];
-    }
-  }
-  return tally;
+    INFO(info.message);
+    if (status != PUPPET_OK) REQUIRE(refused_cleanly(status, info));
+    return status;
+  };
+  const auto run = [](const ModelBytes& bytes, int) { test::run_frames(bytes); };
+  return test::damage_sweep(test::tiny_model(), kFlips, seed, behind_checksum, check, run);
 }
 
 TEST_CASE("random byte changes are refused (by the checksum) or open validly") {
-  Tally tally = damage_many(20240611, false);
+  test::DamageTally tally = damage_many(20240611, false);
   tally.print("random changes");
   // A change the CRC misses is 2^-32 likely; the header's own fields are checked first.
   CHECK(tally.by_status[PUPPET_ERROR_CHECKSUM] > kFlips * 8 / 10);
 }
 
 TEST_CASE("random changes behind a valid checksum reach every later check") {
-  Tally tally = damage_many(7, true);
+  test::DamageTally tally = damage_many(7, true);
   tally.print("changes behind a valid checksum");
   CHECK(tally.by_status[PUPPET_ERROR_CHECKSUM] == 0);
   // Both kinds of refusal after the checksum occur, and some damaged models still open

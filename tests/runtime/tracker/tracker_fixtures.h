@@ -1,0 +1,93 @@
+// What the tracker's tests share: trackers made with the trainer's writer (a hand-built one
+// whose single tree can be followed by hand, and forests of a chosen shape), depth scenes
+// drawn in millimetres (boxes as people, a floor and a wall), and a tracker run on a
+// workspace of exactly the size it asks for.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "puppet/tracker.h"
+#include "tiny_model.h"
+#include "tracker/export/tracker_defaults.h"
+#include "tracker/export/tracker_file.h"
+#include "tracker/kinect_skeleton.h"
+
+namespace puppet::test::tracker {
+
+namespace rtk = rt::tracker;
+using trainer::tracker::TrackerContents;
+
+// The file's bytes on an 8-byte boundary, of exactly their size (a sanitizer sees any read
+// past the end).
+ModelBytes bytes_of(const TrackerContents& contents);
+
+// The defaults (trainer::tracker::default_tracker_contents) with settings for small tests
+// (5 background frames, people from 100 pixels, 3 lost frames, bandwidth 200 mm for every
+// joint) and one tree of three nodes:
+//
+//   node 0: u = (0, -150) mm, v = (0, 0), threshold 1000: the pixel 150 mm above is off the
+//           person (it reads probe_far_mm) -> right (node 2), else left (node 1)
+//   node 1: leaf 0, part 0: votes HipCenter at (0, 0, +60) mm, weight 100
+//   node 2: leaf 1, part 1: votes ShoulderCenter at (0, -50, +60), weight 50, and Head at
+//           (0, +50, +60), weight 200
+//
+// so a person's top band (150 mm) votes for the head and shoulder centre, the rest for the
+// hip centre.
+TrackerContents hand_tracker();
+
+// `trees` trees, each complete to `depth` nodes on every path, with random probes within
+// +-`probe_mm`, thresholds within +-300 mm, and every leaf voting for `votes_per_leaf`
+// random joints with random offsets (seeded, so the same forest every run).
+TrackerContents random_forest(int trees, int depth, int votes_per_leaf, int probe_mm,
+                              std::uint64_t seed);
+
+// A comb: a tree whose every split's left child is the next split, `depth` nodes on its
+// longest path (depth - 1 splits, depth leaves), in preorder.
+void comb_tree(int depth, TrackerContents* c);
+
+constexpr int kWidth = 320, kHeight = 240;
+
+// The image of `pixels` as the tracker takes it.
+puppet_depth_image depth_image(const std::uint16_t* pixels, int width, int height,
+                               std::uint8_t format, std::uint16_t flags);
+
+// A depth image in millimetres (0: no reading), 320 x 240 unless made larger.
+struct Scene {
+  int width = kWidth, height = kHeight;
+  std::vector<std::uint16_t> mm = std::vector<std::uint16_t>(kWidth * kHeight, 0);
+
+  // Columns c0..c1, rows r0..r1 (inclusive, clipped) at depth z.
+  void box(int c0, int r0, int c1, int r1, std::uint16_t z);
+  std::uint16_t at(int col, int row) const { return mm[row * width + col]; }
+  puppet_depth_image image(std::uint16_t flags = 0) const;
+};
+
+// A room as a Kinect 1 m above a flat floor, looking level, sees it: the floor, and a wall
+// at `wall_mm` (the depth of each pixel is where its ray meets the nearer of the two).
+Scene room(int camera_height_mm = 1000, int wall_mm = 3500);
+// The row where the floor at depth z meets the image (camera camera_height_mm up).
+int floor_row(int z_mm, int camera_height_mm = 1000);
+// A person as a box standing on the floor: columns c0..c1, `height_mm` tall, at depth z.
+void stand(Scene* s, int c0, int c1, std::uint16_t z, int height_mm = 1700,
+           int camera_height_mm = 1000);
+
+// A tracker on a workspace of exactly puppet_tracker_workspace_size bytes.
+class TrackerRun {
+ public:
+  explicit TrackerRun(const ModelBytes& file);
+  puppet_user_frame step(const puppet_depth_image& image);  // requires PUPPET_OK
+  puppet_tracker_trace trace() const;
+  puppet_tracker* tracker() { return tracker_; }
+  const ModelBytes& workspace() const { return workspace_; }
+
+ private:
+  ModelBytes file_;
+  ModelBytes workspace_;
+  puppet_tracker* tracker_ = nullptr;
+};
+
+// The mask value at (col, row) of the last step.
+int mask_at(const puppet_tracker_trace& t, int col, int row);
+
+}  // namespace puppet::test::tracker
