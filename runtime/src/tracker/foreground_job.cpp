@@ -8,92 +8,153 @@ namespace {
 
 constexpr uint32_t kPixels = uint32_t{kWidth} * kHeight;
 
+// The job's arrays as plain pointers held in locals: a store through the mask's bytes may
+// alias anything, and through the job's spans it would make the compiler reload every
+// pointer after every pixel.
+struct Pixels {
+  const uint16_t* depth;
+  const uint16_t* previous;
+  uint16_t* background;
+  uint8_t* age;
+  uint8_t* mask;
+  uint8_t* cell_flags;
+  uint16_t* cell_depth;
+};
+
+Pixels pixels_of(const ForegroundJob& j) {
+  return {j.depth.data, j.previous.data,   j.background.data, j.age.data,
+          j.mask.data,  j.cell_flags.data, j.cell_depth.data};
+}
+
 uint8_t carried(uint8_t last) {
   return last == kMaskPerson ? kMaskWasPerson : kMaskNone;
 }
 
 // Two readings that agree within the margin (both there).
-bool agree(uint16_t a, uint16_t b, uint16_t margin) {
-  if (a == 0 || b == 0) return false;
-  return (a > b ? a - b : b - a) <= margin;
+bool agree(uint32_t a, uint32_t b, uint32_t margin) {
+  return a != 0 && b != 0 && (a > b ? a - b : b - a) <= margin;
 }
 
-uint16_t nearer(uint16_t a, uint16_t b) {
+uint32_t nearer(uint32_t a, uint32_t b) {
   return a < b ? a : b;
 }
 
-void learn(const ForegroundJob& j) {
-  for (uint32_t i = 0; i < kPixels; ++i) {
-    const uint16_t z = j.depth[i], zp = j.previous[i];
-    if (agree(z, zp, j.margin_mm) && nearer(z, zp) > j.background[i]) {
-      j.background[i] = nearer(z, zp);
-    }
-    j.age[i] = 0;
-    j.mask[i] = carried(j.mask[i]);
+uint32_t nearest_foreground(const Pixels& p, const uint32_t (&at)[4], const uint8_t (&m)[4]) {
+  uint32_t nearest = 0xFFFF;
+  for (uint32_t k = 0; k < 4; ++k) {
+    if ((m[k] & kMaskForeground) && p.depth[at[k]] < nearest) nearest = p.depth[at[k]];
   }
+  return nearest;
+}
+
+// Visits the pixels cell by cell: `decide(i, row, col)` gives pixel i's new mask value
+// (carried bit and foreground bit); the mask and the cell's summary are written here.
+template <typename Decide>
+void by_cells(const Pixels& p, const Decide& decide) {
+  static_assert(kMaskForeground == 1 && kMaskWasPerson == 4, "the bits a cell counts");
+  for (uint32_t cr = 0; cr < kCellRows; ++cr) {
+    const uint32_t row = 2 * cr;
+    for (uint32_t cc = 0; cc < kCellCols; ++cc) {
+      const uint32_t col = 2 * cc, i = row * kWidth + col;
+      const uint32_t at[4] = {i, i + 1, i + kWidth, i + kWidth + 1};
+      const uint8_t m[4] = {decide(at[0], row, col), decide(at[1], row, col + 1),
+                            decide(at[2], row + 1, col), decide(at[3], row + 1, col + 1)};
+      uint32_t flags = 0;
+      for (uint32_t k = 0; k < 4; ++k) {
+        p.mask[at[k]] = m[k];
+        flags += m[k] & kMaskForeground;
+      }
+      if ((m[0] | m[1] | m[2] | m[3]) & kMaskWasPerson) flags |= kCellWasPerson;
+      const uint32_t c = cr * kCellCols + cc;
+      p.cell_flags[c] = static_cast<uint8_t>(flags);
+      p.cell_depth[c] =
+          static_cast<uint16_t>((flags & kCellCountMask) ? nearest_foreground(p, at, m) : 0);
+    }
+  }
+}
+
+void learn(const ForegroundJob& j) {
+  const Pixels p = pixels_of(j);
+  const uint32_t margin = j.margin_mm;
+  by_cells(p, [&](uint32_t i, uint32_t, uint32_t) {
+    const uint32_t z = p.depth[i], zp = p.previous[i];
+    if (agree(z, zp, margin) && nearer(z, zp) > p.background[i]) {
+      p.background[i] = static_cast<uint16_t>(nearer(z, zp));
+    }
+    p.age[i] = 0;
+    return carried(p.mask[i]);
+  });
 }
 
 void cut_by_source(const ForegroundJob& j) {
-  for (uint32_t i = 0; i < kPixels; ++i) {
-    j.mask[i] = static_cast<uint8_t>(carried(j.mask[i]) | (j.depth[i] ? kMaskForeground : 0));
-  }
+  const Pixels p = pixels_of(j);
+  by_cells(p, [&](uint32_t i, uint32_t, uint32_t) {
+    return static_cast<uint8_t>(carried(p.mask[i]) | (p.depth[i] ? kMaskForeground : 0));
+  });
 }
 
-// The frame after learning: one pixel's background kept up and its foreground decided.
-// `on_floor` says whether the pixel lies within the floor margin of the plane.
-template <typename OnFloor>
-bool foreground_at(const ForegroundJob& j, uint32_t i, const OnFloor& on_floor) {
-  const uint16_t z = j.depth[i], zp = j.previous[i];
-  const bool was_person = j.mask[i] == kMaskPerson;
-  if (z == 0) {
-    j.age[i] = 0;
-    return false;
+// The floor test: a pixel at (col, row) and depth z lies within the margin of the plane when
+// z * (base + per_row * row + per_col * col) < limit (floor_plane.h).
+struct FloorTest {
+  const FloorPlane* plane = nullptr;
+  int64_t limit_q30 = 0;
+  bool below(uint32_t z, uint32_t row, uint32_t col) const {
+    if (!plane) return false;
+    const int64_t g = plane->base_q30 + plane->per_row_q30 * row + plane->per_col_q30 * col;
+    return int64_t{z} * g < limit_q30;
   }
-  uint16_t bg = j.background[i];
-  const bool stable = agree(z, zp, j.margin_mm);
-  if (stable && bg != 0 && nearer(z, zp) > uint32_t{bg} + j.margin_mm) {
-    bg = nearer(z, zp);  // what stood here has gone
-    j.background[i] = bg;
-  }
-  bool fg = bg == 0 || uint32_t{z} + j.margin_mm < bg;
-  if (fg && on_floor(z)) fg = false;
-  if (fg && stable) {
-    if ((!was_person || j.slow_tick) && ++j.age[i] >= kAdoptFrames) {  // part of the room now
-      j.background[i] = z;
-      j.age[i] = 0;
-      fg = false;
-    }
-  } else {
-    j.age[i] = 0;
-  }
-  return fg;
-}
+};
 
 void cut_by_background(const ForegroundJob& j) {
-  const FloorPlane* f = j.floor && j.floor->valid ? j.floor : nullptr;
-  // Below floor(z g / 2^30) - offset < margin  <=>  z g < (margin + offset) 2^30.
-  const int64_t limit_q30 =
-      f ? (int64_t{j.floor_margin_mm} + f->offset_mm) * (int64_t{1} << 30) : 0;
-  for (uint32_t row = 0; row < kHeight; ++row) {
-    const int64_t row_q30 = f ? f->base_q30 + f->per_row_q30 * row : 0;
-    for (uint32_t col = 0; col < kWidth; ++col) {
-      const uint32_t i = row * kWidth + col;
-      const auto on_floor = [&](uint16_t z) {
-        return f && int64_t{z} * (row_q30 + f->per_col_q30 * col) < limit_q30;
-      };
-      const bool fg = foreground_at(j, i, on_floor);
-      j.mask[i] = static_cast<uint8_t>(carried(j.mask[i]) | (fg ? kMaskForeground : 0));
-    }
+  const Pixels p = pixels_of(j);
+  const uint32_t margin = j.margin_mm;
+  const bool slow_tick = j.slow_tick;
+  FloorTest floor;
+  if (j.floor && j.floor->valid) {
+    floor.plane = j.floor;
+    // floor(z g / 2^30) - offset < margin  <=>  z g < (margin + offset) 2^30.
+    floor.limit_q30 = (int64_t{j.floor_margin_mm} + j.floor->offset_mm) * (int64_t{1} << 30);
   }
+  by_cells(p, [&](uint32_t i, uint32_t row, uint32_t col) {
+    const uint8_t last = carried(p.mask[i]);
+    const uint32_t z = p.depth[i];
+    uint32_t bg = p.background[i];
+    // bg - margin <= z <= bg + margin in one unsigned compare (below, it wraps past 2 margin):
+    // at the background (most of the room, most frames), nothing is foreground or learned.
+    // No reading (z = 0) is not foreground either.
+    if ((z + margin - bg <= 2 * margin && bg != 0) || z == 0) {
+      p.age[i] = 0;
+      return last;
+    }
+    const uint32_t zp = p.previous[i];
+    const bool stable = agree(z, zp, margin);
+    if (stable && bg != 0 && nearer(z, zp) > bg + margin) {
+      bg = nearer(z, zp);  // what stood here has gone
+      p.background[i] = static_cast<uint16_t>(bg);
+    }
+    bool fg = (bg == 0 || z + margin < bg) && !floor.below(z, row, col);
+    if (fg && stable) {
+      // The person's pixels age on slow ticks only: eight times slower.
+      if ((last == kMaskNone || slow_tick) && ++p.age[i] >= kAdoptFrames) {
+        p.background[i] = static_cast<uint16_t>(z);  // it stayed: part of the room now
+        p.age[i] = 0;
+        fg = false;
+      }
+    } else {
+      p.age[i] = 0;
+    }
+    return static_cast<uint8_t>(last | (fg ? kMaskForeground : 0));
+  });
 }
 
 }  // namespace
 
 bool ForegroundJob::Validate() const {
   const bool sizes = depth.size >= kPixels && previous.size >= kPixels &&
-                     background.size >= kPixels && age.size >= kPixels && mask.size >= kPixels;
+                     background.size >= kPixels && age.size >= kPixels && mask.size >= kPixels &&
+                     cell_flags.size >= kCells && cell_depth.size >= kCells;
   return sizes && depth.data && previous.data && background.data && age.data && mask.data &&
-         margin_mm >= 1;
+         cell_flags.data && cell_depth.data && margin_mm >= 1;
 }
 
 bool ForegroundJob::Run() const {

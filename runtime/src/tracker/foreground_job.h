@@ -19,12 +19,14 @@
 // the background is left as it is.
 //
 // The mask is read as the last frame's (kMaskPerson marks the person) and written as this
-// frame's foreground (kMaskForeground) with kMaskWasPerson where the person was.
+// frame's foreground (kMaskForeground) with kMaskWasPerson where the person was; the cells
+// (cells.h) summarise it 2 x 2 for the person step. The pixels are visited cell by cell.
 #pragma once
 
 #include <stdint.h>
 
 #include "jobs/span.h"
+#include "tracker/cells.h"
 #include "tracker/floor_plane.h"
 
 namespace puppet::rt::tracker {
@@ -37,6 +39,8 @@ struct ForegroundJob {
   Span<uint16_t> background;      // in/out
   Span<uint8_t> age;              // in/out: frames a pixel has been foreground, not the person
   Span<uint8_t> mask;             // in: the last frame's; out: this frame's foreground
+  Span<uint8_t> cell_flags;       // out: kCells (cells.h)
+  Span<uint16_t> cell_depth;      // out: kCells
   bool background_removed = false;
   bool learning = false;   // one of the first background_frames frames
   bool slow_tick = false;  // the person's pixels age this frame (every eighth frame)

@@ -6,18 +6,22 @@
 namespace puppet::rt::tracker {
 namespace {
 
-// One sample's place in the image and its probe scale.
+// One sample's place in the image and its probe scale. The place is in q16 with the
+// rounding half already added: col + floor((o s + 2^15) / 2^16) is floor((o s + col_q16) /
+// 2^16) exactly, as col 2^16 is a whole multiple, one addition less per coordinate.
 struct Pixel {
-  int32_t col, row;
-  int32_t scale_q16;  // probe_scale_q16 at its depth
+  int32_t col_q16, row_q16;  // col * 2^16 + 2^15, row * 2^16 + 2^15
+  int32_t scale_q16;         // probe_scale_q16 at its depth
 };
 
 // The depth a probe reads: the person's depth at p + o * scale (rounded), probe_far outside.
 inline int32_t probe(const uint16_t* depth, uint16_t far, const Pixel& p, const int16_t o[2]) {
-  // |o| <= 4000 and scale <= 327680: the products stay below 2^31.
-  const int32_t col = p.col + shift_right_floor(o[0] * p.scale_q16 + 32768, 16);
-  const int32_t row = p.row + shift_right_floor(o[1] * p.scale_q16 + 32768, 16);
-  if (static_cast<uint32_t>(col) >= kWidth || static_cast<uint32_t>(row) >= kHeight) return far;
+  // |o| <= 4000 and scale <= 327680: |o s| <= 1.32e9, and with the place below 2.1e7 the
+  // sums stay inside int32.
+  const auto col = static_cast<uint32_t>(shift_right_floor(o[0] * p.scale_q16 + p.col_q16, 16));
+  const auto row = static_cast<uint32_t>(shift_right_floor(o[1] * p.scale_q16 + p.row_q16, 16));
+  // Off the image to the left or above wraps past the width or height: one unsigned test.
+  if ((col >= kWidth) | (row >= kHeight)) return far;
   return depth[row * kWidth + col];
 }
 
@@ -27,13 +31,12 @@ const TreeLeaf& walk(const TrackerView& f, const TreeEntry& tree, const uint16_t
                      const Pixel& p) {
   const TreeNode* nodes = f.nodes + tree.first_node;
   const uint16_t far = f.settings->probe_far_mm;
-  uint32_t i = 0;
-  while (!(nodes[i].flags & kNodeLeaf)) {
-    const TreeNode& n = nodes[i];
-    const int32_t feature = probe(depth, far, p, n.u) - probe(depth, far, p, n.v);
-    i = feature < n.threshold_mm ? i + 1 : n.next;
+  const TreeNode* n = nodes;
+  while (!(n->flags & kNodeLeaf)) {
+    const int32_t feature = probe(depth, far, p, n->u) - probe(depth, far, p, n->v);
+    n = feature < n->threshold_mm ? n + 1 : nodes + n->next;
   }
-  return f.leaves[tree.first_leaf + nodes[i].next];
+  return f.leaves[tree.first_leaf + n->next];
 }
 
 // The part with the largest summed share over the leaves reached, the lowest on a tie.
@@ -110,7 +113,7 @@ bool ForestJob::Run() const {
     const int32_t row = static_cast<int32_t>(pixel_row(index));
     const int32_t col = static_cast<int32_t>(index) - row * kWidth;
     const uint32_t z = person_depth[index];
-    const Pixel p = {col, row, probe_scale_q16(camera, z)};
+    const Pixel p = {col * 65536 + 32768, row * 65536 + 32768, probe_scale_q16(camera, z)};
     for (uint32_t t = 0; t < file->tree_count; ++t) {
       reached[t] = &walk(*file, file->trees[t], person_depth.data, p);
     }

@@ -48,6 +48,17 @@ bool same(const Vec3Mm& a, const Vec3Mm& b) {
   return a.x == b.x && a.y == b.y && a.z == b.z;
 }
 
+bool near_any(const Vec3Mm* points, uint32_t n, const Vec3Mm& p, int32_t distance) {
+  for (uint32_t i = 0; i < n; ++i) {
+    const int32_t dx = points[i].x - p.x, dy = points[i].y - p.y, dz = points[i].z - p.z;
+    if (dx <= distance && dx >= -distance && dy <= distance && dy >= -distance && dz <= distance &&
+        dz >= -distance) {
+      return true;
+    }
+  }
+  return false;
+}
+
 struct Mode {
   Vec3Mm at;
   uint64_t weight;  // inside its ball
@@ -80,8 +91,13 @@ JointMode find_mode(const Joint& j, uint32_t iterations, const Vec3Mm* hint) {
   const Vec3Mm seeds[3] = {
       mean_of(all), {heaviest->x, heaviest->y, heaviest->z}, hint ? *hint : Vec3Mm{0, 0, 0}};
   Mode best = {seeds[0], 0};
+  Vec3Mm found[3];
+  uint32_t climbed = 0;
   for (uint32_t s = 0; s < (hint ? 3u : 2u); ++s) {
+    // A seed within an eighth of the bandwidth of a mode already found would climb to it.
+    if (near_any(found, climbed, seeds[s], j.radius >> 3)) continue;
     const Mode m = climb(j, seeds[s], iterations);
+    found[climbed++] = m.at;
     if (s == 0 || m.weight > best.weight) best = m;
   }
   out.position = best.at;

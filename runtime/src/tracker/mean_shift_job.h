@@ -2,8 +2,9 @@
 // bandwidth (a ball of radius bandwidth_mm), from up to three seeds (the votes' weighted
 // mean, the heaviest vote, the first on a tie, and the joint's position in the last frame
 // when the caller gives one), each moved to the weighted mean of the votes within the ball
-// until it stops moving or `iterations` moves are made. The mode whose ball holds the most
-// vote weight wins (the earlier seed on a tie).
+// until it stops moving or `iterations` moves are made (a seed within an eighth of the
+// bandwidth of a mode an earlier seed reached is not climbed again: it would end there). The
+// mode whose ball holds the most vote weight wins (the earlier seed on a tie).
 //
 // Confidence (q15, 32768 = 1): the share of the joint's vote weight inside the winning ball.
 // A joint whose votes agree scores near 1, one whose votes scatter over the body (an

@@ -7,38 +7,32 @@
 namespace puppet::rt::tracker {
 namespace {
 
-constexpr uint8_t kCellCountMask = 7;  // foreground pixels of the cell, 0..4
-constexpr uint8_t kCellWasPerson = 8;  // one of them was the person's last frame
 constexpr uint16_t kNoCandidate = 0xFFFF;
 
-uint32_t difference(uint16_t a, uint16_t b) {
+uint32_t difference(uint32_t a, uint32_t b) {
   return a > b ? a - b : b - a;
 }
 
-// Each cell's foreground count, nearest foreground depth and last-frame person flag.
-void make_cells(const PersonJob& j) {
-  for (uint32_t cr = 0; cr < kCellRows; ++cr) {
-    for (uint32_t cc = 0; cc < kCellCols; ++cc) {
-      const uint32_t top = 2 * cr * kWidth + 2 * cc;
-      const uint32_t pixels[4] = {top, top + 1, top + kWidth, top + kWidth + 1};
-      uint8_t flags = 0;
-      uint16_t nearest = 0xFFFF;
-      for (uint32_t p : pixels) {
-        const uint8_t m = j.mask[p];
-        if (m & kMaskWasPerson) flags |= kCellWasPerson;
-        if (!(m & kMaskForeground)) continue;
-        ++flags;
-        if (j.depth[p] < nearest) nearest = j.depth[p];
-      }
-      const uint32_t c = cr * kCellCols + cc;
-      j.cell_flags[c] = flags;
-      j.cell_depth[c] = (flags & kCellCountMask) ? nearest : 0;
-    }
-  }
+// The job's arrays as plain pointers held in locals: byte stores (mask, cell flags) may
+// alias anything, and through the job's spans they would make every pointer reload.
+struct Arrays {
+  const uint16_t* depth;
+  uint8_t* mask;
+  uint16_t* person_depth;
+  const uint16_t* cell_depth;
+  const uint8_t* cell_flags;
+  uint16_t* parent;
+  uint16_t* size;
+  uint32_t join;
+};
+
+Arrays arrays_of(const PersonJob& j) {
+  return {j.depth.data,      j.mask.data,        j.person_depth.data, j.cell_depth.data,
+          j.cell_flags.data, j.cell_parent.data, j.cell_size.data,    j.join_depth_mm};
 }
 
-bool foreground_cell(const PersonJob& j, uint32_t c) {
-  return (j.cell_flags[c] & kCellCountMask) != 0;
+bool foreground_cell(const Arrays& a, uint32_t c) {
+  return (a.cell_flags[c] & kCellCountMask) != 0;
 }
 
 // Union-find with the smaller index as the root: every parent index is at most its child's,
@@ -57,53 +51,53 @@ void unite(uint16_t* parent, uint32_t a, uint32_t b) {
   if (rb < ra) parent[ra] = static_cast<uint16_t>(rb);
 }
 
-bool joins(const PersonJob& j, uint32_t a, uint32_t b) {
-  return foreground_cell(j, b) && difference(j.cell_depth[a], j.cell_depth[b]) <= j.join_depth_mm;
+bool joins(const Arrays& a, uint32_t c, uint32_t other) {
+  return foreground_cell(a, other) && difference(a.cell_depth[c], a.cell_depth[other]) <= a.join;
 }
 
-void join_cells(const PersonJob& j) {
-  uint16_t* parent = j.cell_parent.data;
+void join_cells(const Arrays& a) {
   for (uint32_t cr = 0; cr < kCellRows; ++cr) {
     for (uint32_t cc = 0; cc < kCellCols; ++cc) {
       const uint32_t c = cr * kCellCols + cc;
-      j.cell_size[c] = 0;
-      if (!foreground_cell(j, c)) continue;
-      parent[c] = static_cast<uint16_t>(c);
-      if (cc > 0 && joins(j, c, c - 1)) unite(parent, c, c - 1);
-      if (cr > 0 && joins(j, c, c - kCellCols)) unite(parent, c, c - kCellCols);
+      a.size[c] = 0;
+      if (!foreground_cell(a, c)) continue;
+      a.parent[c] = static_cast<uint16_t>(c);
+      if (cc > 0 && joins(a, c, c - 1)) unite(a.parent, c, c - 1);
+      if (cr > 0 && joins(a, c, c - kCellCols)) unite(a.parent, c, c - kCellCols);
     }
   }
   for (uint32_t c = 0; c < kCells; ++c) {
-    if (!foreground_cell(j, c)) continue;
-    parent[c] = parent[parent[c]];
-    const uint32_t size = j.cell_size[parent[c]] + (j.cell_flags[c] & kCellCountMask);
-    j.cell_size[parent[c]] = static_cast<uint16_t>(size > 0xFFFF ? 0xFFFF : size);
+    if (!foreground_cell(a, c)) continue;
+    const uint32_t root = a.parent[a.parent[c]];
+    a.parent[c] = static_cast<uint16_t>(root);
+    const uint32_t size = a.size[root] + (a.cell_flags[c] & kCellCountMask);
+    a.size[root] = static_cast<uint16_t>(size > 0xFFFF ? 0xFFFF : size);
   }
 }
 
 // The candidates, measured; each root's cell_size becomes its candidate index (or none).
-uint32_t measure(const PersonJob& j) {
+uint32_t measure(const PersonJob& j, const Arrays& a) {
   uint32_t n = 0;
   for (uint32_t c = 0; c < kCells; ++c) {
-    if (!foreground_cell(j, c) || j.cell_parent[c] != c) continue;
-    const uint16_t pixels = j.cell_size[c];
-    j.cell_size[c] = kNoCandidate;
+    if (!foreground_cell(a, c) || a.parent[c] != c) continue;
+    const uint16_t pixels = a.size[c];
+    a.size[c] = kNoCandidate;
     if (pixels < j.min_person_pixels || n == kMaxCandidates) continue;
     j.candidates[n] = {static_cast<uint16_t>(c), pixels, 0, 0, 0, 0, 0};
-    j.cell_size[c] = static_cast<uint16_t>(n++);
+    a.size[c] = static_cast<uint16_t>(n++);
   }
   for (uint32_t cr = 0; cr < kCellRows; ++cr) {
     for (uint32_t cc = 0; cc < kCellCols; ++cc) {
       const uint32_t c = cr * kCellCols + cc;
-      if (!foreground_cell(j, c)) continue;
-      const uint16_t id = j.cell_size[j.cell_parent[c]];
+      if (!foreground_cell(a, c)) continue;
+      const uint16_t id = a.size[a.parent[c]];
       if (id == kNoCandidate) continue;
       Candidate& k = j.candidates[id];
       ++k.cells;
-      if (j.cell_flags[c] & kCellWasPerson) ++k.overlap;
+      if (a.cell_flags[c] & kCellWasPerson) ++k.overlap;
       k.sum_col += cc;
       k.sum_row += cr;
-      k.sum_depth += j.cell_depth[c];
+      k.sum_depth += a.cell_depth[c];
     }
   }
   return n;
@@ -181,38 +175,61 @@ int32_t choose(const PersonJob& j, uint32_t n) {
   return chosen;
 }
 
-void write_mask(const PersonJob& j, int32_t chosen) {
+// The bounds of the person's pixels as write_mask finds them.
+struct Bounds {
+  uint32_t pixels = 0, col_min = kWidth, col_max = 0, row_min = kHeight, row_max = 0;
+  void add(uint32_t col, uint32_t row) {
+    ++pixels;
+    col_min = col < col_min ? col : col_min;
+    col_max = col > col_max ? col : col_max;
+    row_min = row < row_min ? row : row_min;
+    row_max = row > row_max ? row : row_max;
+  }
+};
+
+// Cell by cell: a cell without foreground (most of the image) is a few stores; a cell with
+// some, pixel by pixel.
+void write_mask(const PersonJob& j, const Arrays& a, int32_t chosen) {
   const uint32_t root = chosen >= 0 ? j.candidates[static_cast<uint32_t>(chosen)].root : kCells;
-  PersonResult& r = *j.result;
-  uint32_t col_min = kWidth, col_max = 0, row_min = kHeight, row_max = 0;
-  for (uint32_t row = 0; row < kHeight; ++row) {
-    for (uint32_t col = 0; col < kWidth; ++col) {
-      const uint32_t p = row * kWidth + col;
-      const uint16_t z = j.depth[p];
-      uint8_t m = kMaskNone;
-      uint16_t person = j.probe_far_mm;
-      if (j.mask[p] & kMaskForeground) {
-        const uint32_t c = (row >> 1) * kCellCols + (col >> 1);
-        m = kMaskForeground;
-        if (j.cell_parent[c] == root && difference(z, j.cell_depth[c]) <= j.join_depth_mm) {
-          m = kMaskPerson;
-          person = z;
-          ++r.pixels;
-          if (col < col_min) col_min = col;
-          if (col > col_max) col_max = col;
-          if (row < row_min) row_min = row;
-          row_max = row;
-        }
+  const uint16_t far = j.probe_far_mm;
+  Bounds b;
+  for (uint32_t cr = 0; cr < kCellRows; ++cr) {
+    for (uint32_t cc = 0; cc < kCellCols; ++cc) {
+      const uint32_t c = cr * kCellCols + cc;
+      const uint32_t top = 2 * cr * kWidth + 2 * cc;
+      if (!foreground_cell(a, c)) {
+        // Adjacent stores of one type: the compiler merges them.
+        a.mask[top] = a.mask[top + 1] = a.mask[top + kWidth] = a.mask[top + kWidth + 1] = 0;
+        a.person_depth[top] = a.person_depth[top + 1] = far;
+        a.person_depth[top + kWidth] = a.person_depth[top + kWidth + 1] = far;
+        continue;
       }
-      j.mask[p] = m;
-      j.person_depth[p] = person;
+      const bool person_cell = a.parent[c] == root;
+      for (uint32_t k = 0; k < 4; ++k) {
+        const uint32_t p = top + (k >> 1) * kWidth + (k & 1);
+        const uint32_t z = a.depth[p];
+        uint8_t m = kMaskNone;
+        uint16_t person = far;
+        if (a.mask[p] & kMaskForeground) {
+          m = kMaskForeground;
+          if (person_cell && difference(z, a.cell_depth[c]) <= a.join) {
+            m = kMaskPerson;
+            person = static_cast<uint16_t>(z);
+            b.add(2 * cc + (k & 1), 2 * cr + (k >> 1));
+          }
+        }
+        a.mask[p] = m;
+        a.person_depth[p] = person;
+      }
     }
   }
-  if (r.pixels == 0) return;
-  r.col_min = static_cast<uint16_t>(col_min);
-  r.col_max = static_cast<uint16_t>(col_max);
-  r.row_min = static_cast<uint16_t>(row_min);
-  r.row_max = static_cast<uint16_t>(row_max);
+  PersonResult& r = *j.result;
+  r.pixels = b.pixels;
+  if (b.pixels == 0) return;
+  r.col_min = static_cast<uint16_t>(b.col_min);
+  r.col_max = static_cast<uint16_t>(b.col_max);
+  r.row_min = static_cast<uint16_t>(b.row_min);
+  r.row_max = static_cast<uint16_t>(b.row_max);
 }
 
 }  // namespace
@@ -230,10 +247,10 @@ bool PersonJob::Validate() const {
 bool PersonJob::Run() const {
   if (!Validate()) return false;
   *result = PersonResult{};
-  make_cells(*this);
-  join_cells(*this);
-  const uint32_t n = measure(*this);
-  write_mask(*this, choose(*this, n));
+  const Arrays a = arrays_of(*this);
+  join_cells(a);
+  const uint32_t n = measure(*this, a);
+  write_mask(*this, a, choose(*this, n));
   return true;
 }
 

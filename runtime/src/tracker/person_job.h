@@ -1,7 +1,7 @@
 // The person: connected pieces of foreground, and the one the tracker follows.
 //
-// Pieces are found on a grid of 2 x 2 cells (160 x 120, a quarter of the work of the pixels):
-// a cell is foreground when any of its pixels is, at the nearest of their depths; two
+// Pieces are found on the foreground's 2 x 2 cells (cells.h, a quarter of the work of the
+// pixels): a cell is foreground when any of its pixels is, at the nearest of their depths; two
 // neighbouring cells (left, up) are one piece when their depths differ by at most
 // join_depth_mm. A piece of fewer than min_person_pixels foreground pixels is not a person;
 // the first kMaxCandidates pieces that are (in raster order of their first cell) are.
@@ -24,12 +24,11 @@
 
 #include "fixed/types.h"
 #include "jobs/span.h"
+#include "tracker/cells.h"
 #include "tracker/tracker_math.h"
 
 namespace puppet::rt::tracker {
 
-constexpr uint32_t kCellCols = 160, kCellRows = 120;
-constexpr uint32_t kCells = kCellCols * kCellRows;
 constexpr uint32_t kMaxCandidates = 64;
 constexpr int32_t kFollowGateMm = 600;
 
@@ -58,12 +57,12 @@ struct PersonResult {
 };
 
 struct PersonJob {
-  Span<const uint16_t> depth;   // 320 x 240 mm
-  Span<uint8_t> mask;           // in: the foreground job's; out: final
-  Span<uint16_t> person_depth;  // out: 320 x 240
+  Span<const uint16_t> depth;       // 320 x 240 mm
+  Span<uint8_t> mask;               // in: the foreground job's; out: final
+  Span<uint16_t> person_depth;      // out: 320 x 240
+  Span<const uint16_t> cell_depth;  // kCells, the foreground job's
+  Span<const uint8_t> cell_flags;   // kCells, the foreground job's
   // Scratch: kCells each, and kMaxCandidates.
-  Span<uint16_t> cell_depth;
-  Span<uint8_t> cell_flags;
   Span<uint16_t> cell_parent;
   Span<uint16_t> cell_size;
   Span<Candidate> candidates;

@@ -36,16 +36,12 @@ TrackerLayout plan_tracker_workspace(const TrackerView& file) {
   w.cell_parent = p.take(2 * kCells);
   w.cell_size = p.take(2 * kCells);
   w.candidates = p.take(sizeof(Candidate) * kMaxCandidates);
+  // The floor fit runs after the foreground step has written the cells of the same frame.
+  w.floor_points = p.take(static_cast<uint32_t>(sizeof(Vec3Mm)) * kFloorPoints);
   const uint32_t cells_end = p.next;
   p.next = w.shared;
   w.votes = p.take(static_cast<uint32_t>(sizeof(Vote)) * kJointCount * s.vote_capacity);
-  const uint32_t votes_end = p.next;
-  p.next = w.shared;
-  w.floor_points = p.take(static_cast<uint32_t>(sizeof(Vec3Mm)) * kFloorPoints);
-  uint32_t end = p.next;
-  if (cells_end > end) end = cells_end;
-  if (votes_end > end) end = votes_end;
-  w.total = end;
+  w.total = p.next > cells_end ? p.next : cells_end;
   return w;
 }
 

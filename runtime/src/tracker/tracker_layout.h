@@ -7,8 +7,8 @@
 // stability test reads both; the trace shows this one), the background and its adoption
 // ages, the mask, the samples and their parts (the trace shows them until the next step).
 // The frame's scratch: the person's depth image for the forest, and one region that the
-// person step's cells use first and the forest's votes then (the floor fit, at the end of
-// learning, uses it before either).
+// foreground and person steps' cells use first (with the floor fit's points, at the end of
+// learning), and the forest's votes then.
 #pragma once
 
 #include <stdint.h>
@@ -29,13 +29,13 @@ struct TrackerLayout {
   // The frame's scratch.
   uint32_t person_depth = 0;  // uint16[320 * 240]
   uint32_t shared = 0;        // the region below, in turn:
-  uint32_t cell_depth = 0;    //   the person step: uint16[kCells]
+  uint32_t cell_depth = 0;    //   the foreground and person steps: uint16[kCells]
   uint32_t cell_flags = 0;    //     uint8[kCells]
   uint32_t cell_parent = 0;   //     uint16[kCells]
   uint32_t cell_size = 0;     //     uint16[kCells]
   uint32_t candidates = 0;    //     Candidate[kMaxCandidates]
+  uint32_t floor_points = 0;  //     the floor fit: Vec3Mm[kFloorPoints]
   uint32_t votes = 0;         //   the forest and mean shift: Vote[20 * vote_capacity]
-  uint32_t floor_points = 0;  //   the floor fit: Vec3Mm[kFloorPoints]
   uint32_t total = 0;
 };
 

@@ -47,6 +47,8 @@ void find_foreground(puppet_tracker& t, bool removed) {
   fg.background = {t.background, kPixels};
   fg.age = {t.age, kPixels};
   fg.mask = {t.mask, kPixels};
+  fg.cell_flags = {t.cell_flags, kCells};
+  fg.cell_depth = {t.cell_depth, kCells};
   fg.background_removed = removed;
   fg.learning = learning;
   fg.slow_tick = (t.frames & 7u) == 7u;
