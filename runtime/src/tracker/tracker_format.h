@@ -39,7 +39,8 @@ enum SectionId : uint32_t {
   kSectionNodes = 4,       // TreeNode, the trees' nodes back to back in tree order
   kSectionLeaves = 5,      // TreeLeaf, the trees' leaves back to back in tree order
   kSectionVotes = 6,       // JointVote, the leaves' votes back to back in leaf order
-  kSectionDepthTable = 7,  // 2048 u16: raw 11-bit value -> mm (0 = no reading)
+  kSectionDepthTable = 7,  // 2048 u16: raw 11-bit value -> mm (0 = no reading; raw 2047 is 0,
+                           // and the nonzero entries never decrease)
 };
 
 // kSectionSettings: one record, 64 bytes.
@@ -99,7 +100,10 @@ static_assert(sizeof(TreeEntry) == 16, "tree entry layout");
 
 // kSectionNodes: 16 bytes. A split node's left child is the next node (depth-first order);
 // its right child is `next`, an index within the tree greater than its own. A leaf node's
-// `next` is the index of its TreeLeaf within the tree.
+// `next` is the index of its TreeLeaf within the tree, and its u, v and threshold are 0.
+// Each tree's nodes are the tree in preorder: the subtree of node i is a run [i, e) of
+// indices, and for a split its left subtree is [i + 1, next) and its right one [next, e),
+// neither empty (so every node is reached from the root exactly once).
 //
 // The split at working pixel p (col, row) of depth z mm (a person pixel):
 //   scale_q16 = (focal_q16 + z / 2) / z                       (integer division)
