@@ -15,4 +15,16 @@ constexpr uint32_t kCells = kCellCols * kCellRows;
 constexpr uint8_t kCellCountMask = 7;  // foreground pixels of the cell, 0..4
 constexpr uint8_t kCellWasPerson = 8;  // one of them was the person's last frame
 
+// The cells with anything in them (foreground, or the person last frame): the person step
+// looks no further. Empty when row_min > row_max.
+struct CellBox {
+  uint32_t col_min = kCellCols, col_max = 0, row_min = kCellRows, row_max = 0;
+  void add(uint32_t cc, uint32_t cr) {
+    col_min = cc < col_min ? cc : col_min;
+    col_max = cc > col_max ? cc : col_max;
+    row_min = cr < row_min ? cr : row_min;
+    row_max = cr > row_max ? cr : row_max;
+  }
+};
+
 }  // namespace puppet::rt::tracker

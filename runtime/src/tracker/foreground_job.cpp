@@ -50,7 +50,8 @@ uint32_t nearest_foreground(const Pixels& p, const uint32_t (&at)[4], const uint
 // Visits the pixels cell by cell: `decide(i, row, col)` gives pixel i's new mask value
 // (carried bit and foreground bit); the mask and the cell's summary are written here.
 template <typename Decide>
-void by_cells(const Pixels& p, const Decide& decide) {
+void by_cells(const Pixels& p, CellBox* box, const Decide& decide) {
+  *box = CellBox{};
   static_assert(kMaskForeground == 1 && kMaskWasPerson == 4, "the bits a cell counts");
   for (uint32_t cr = 0; cr < kCellRows; ++cr) {
     const uint32_t row = 2 * cr;
@@ -67,6 +68,7 @@ void by_cells(const Pixels& p, const Decide& decide) {
       if ((m[0] | m[1] | m[2] | m[3]) & kMaskWasPerson) flags |= kCellWasPerson;
       const uint32_t c = cr * kCellCols + cc;
       p.cell_flags[c] = static_cast<uint8_t>(flags);
+      if (flags) box->add(cc, cr);
       p.cell_depth[c] =
           static_cast<uint16_t>((flags & kCellCountMask) ? nearest_foreground(p, at, m) : 0);
     }
@@ -76,7 +78,7 @@ void by_cells(const Pixels& p, const Decide& decide) {
 void learn(const ForegroundJob& j) {
   const Pixels p = pixels_of(j);
   const uint32_t margin = j.margin_mm;
-  by_cells(p, [&](uint32_t i, uint32_t, uint32_t) {
+  by_cells(p, j.box, [&](uint32_t i, uint32_t, uint32_t) {
     const uint32_t z = p.depth[i], zp = p.previous[i];
     if (agree(z, zp, margin) && nearer(z, zp) > p.background[i]) {
       p.background[i] = static_cast<uint16_t>(nearer(z, zp));
@@ -88,7 +90,7 @@ void learn(const ForegroundJob& j) {
 
 void cut_by_source(const ForegroundJob& j) {
   const Pixels p = pixels_of(j);
-  by_cells(p, [&](uint32_t i, uint32_t, uint32_t) {
+  by_cells(p, j.box, [&](uint32_t i, uint32_t, uint32_t) {
     return static_cast<uint8_t>(carried(p.mask[i]) | (p.depth[i] ? kMaskForeground : 0));
   });
 }
@@ -115,7 +117,7 @@ void cut_by_background(const ForegroundJob& j) {
     // floor(z g / 2^30) - offset < margin  <=>  z g < (margin + offset) 2^30.
     floor.limit_q30 = (int64_t{j.floor_margin_mm} + j.floor->offset_mm) * (int64_t{1} << 30);
   }
-  by_cells(p, [&](uint32_t i, uint32_t row, uint32_t col) {
+  by_cells(p, j.box, [&](uint32_t i, uint32_t row, uint32_t col) {
     const uint8_t last = carried(p.mask[i]);
     const uint32_t z = p.depth[i];
     uint32_t bg = p.background[i];
@@ -154,7 +156,7 @@ bool ForegroundJob::Validate() const {
                      background.size >= kPixels && age.size >= kPixels && mask.size >= kPixels &&
                      cell_flags.size >= kCells && cell_depth.size >= kCells;
   return sizes && depth.data && previous.data && background.data && age.data && mask.data &&
-         cell_flags.data && cell_depth.data && margin_mm >= 1;
+         cell_flags.data && cell_depth.data && box && margin_mm >= 1;
 }
 
 bool ForegroundJob::Run() const {

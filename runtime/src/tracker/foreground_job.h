@@ -41,6 +41,7 @@ struct ForegroundJob {
   Span<uint8_t> mask;             // in: the last frame's; out: this frame's foreground
   Span<uint8_t> cell_flags;       // out: kCells (cells.h)
   Span<uint16_t> cell_depth;      // out: kCells
+  CellBox* box = nullptr;         // out: the cells with anything in them
   bool background_removed = false;
   bool learning = false;   // one of the first background_frames frames
   bool slow_tick = false;  // the person's pixels age this frame (every eighth frame)

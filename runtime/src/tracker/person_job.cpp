@@ -55,9 +55,9 @@ bool joins(const Arrays& a, uint32_t c, uint32_t other) {
   return foreground_cell(a, other) && difference(a.cell_depth[c], a.cell_depth[other]) <= a.join;
 }
 
-void join_cells(const Arrays& a) {
-  for (uint32_t cr = 0; cr < kCellRows; ++cr) {
-    for (uint32_t cc = 0; cc < kCellCols; ++cc) {
+void join_cells(const Arrays& a, const CellBox& box) {
+  for (uint32_t cr = box.row_min; cr <= box.row_max; ++cr) {
+    for (uint32_t cc = box.col_min; cc <= box.col_max; ++cc) {
       const uint32_t c = cr * kCellCols + cc;
       a.size[c] = 0;
       if (!foreground_cell(a, c)) continue;
@@ -66,28 +66,34 @@ void join_cells(const Arrays& a) {
       if (cr > 0 && joins(a, c, c - kCellCols)) unite(a.parent, c, c - kCellCols);
     }
   }
-  for (uint32_t c = 0; c < kCells; ++c) {
-    if (!foreground_cell(a, c)) continue;
-    const uint32_t root = a.parent[a.parent[c]];
-    a.parent[c] = static_cast<uint16_t>(root);
-    const uint32_t size = a.size[root] + (a.cell_flags[c] & kCellCountMask);
-    a.size[root] = static_cast<uint16_t>(size > 0xFFFF ? 0xFFFF : size);
+  for (uint32_t cr = box.row_min; cr <= box.row_max; ++cr) {
+    for (uint32_t cc = box.col_min; cc <= box.col_max; ++cc) {
+      const uint32_t c = cr * kCellCols + cc;
+      if (!foreground_cell(a, c)) continue;
+      const uint32_t root = a.parent[a.parent[c]];
+      a.parent[c] = static_cast<uint16_t>(root);
+      const uint32_t size = a.size[root] + (a.cell_flags[c] & kCellCountMask);
+      a.size[root] = static_cast<uint16_t>(size > 0xFFFF ? 0xFFFF : size);
+    }
   }
 }
 
 // The candidates, measured; each root's cell_size becomes its candidate index (or none).
-uint32_t measure(const PersonJob& j, const Arrays& a) {
+uint32_t measure(const PersonJob& j, const Arrays& a, const CellBox& box) {
   uint32_t n = 0;
-  for (uint32_t c = 0; c < kCells; ++c) {
-    if (!foreground_cell(a, c) || a.parent[c] != c) continue;
-    const uint16_t pixels = a.size[c];
-    a.size[c] = kNoCandidate;
-    if (pixels < j.min_person_pixels || n == kMaxCandidates) continue;
-    j.candidates[n] = {static_cast<uint16_t>(c), pixels, 0, 0, 0, 0, 0};
-    a.size[c] = static_cast<uint16_t>(n++);
+  for (uint32_t cr = box.row_min; cr <= box.row_max; ++cr) {
+    for (uint32_t cc = box.col_min; cc <= box.col_max; ++cc) {
+      const uint32_t c = cr * kCellCols + cc;
+      if (!foreground_cell(a, c) || a.parent[c] != c) continue;
+      const uint16_t pixels = a.size[c];
+      a.size[c] = kNoCandidate;
+      if (pixels < j.min_person_pixels || n == kMaxCandidates) continue;
+      j.candidates[n] = {static_cast<uint16_t>(c), pixels, 0, 0, 0, 0, 0};
+      a.size[c] = static_cast<uint16_t>(n++);
+    }
   }
-  for (uint32_t cr = 0; cr < kCellRows; ++cr) {
-    for (uint32_t cc = 0; cc < kCellCols; ++cc) {
+  for (uint32_t cr = box.row_min; cr <= box.row_max; ++cr) {
+    for (uint32_t cc = box.col_min; cc <= box.col_max; ++cc) {
       const uint32_t c = cr * kCellCols + cc;
       if (!foreground_cell(a, c)) continue;
       const uint16_t id = a.size[a.parent[c]];
@@ -189,12 +195,12 @@ struct Bounds {
 
 // Cell by cell: a cell without foreground (most of the image) is a few stores; a cell with
 // some, pixel by pixel.
-void write_mask(const PersonJob& j, const Arrays& a, int32_t chosen) {
+void write_mask(const PersonJob& j, const Arrays& a, const CellBox& box, int32_t chosen) {
   const uint32_t root = chosen >= 0 ? j.candidates[static_cast<uint32_t>(chosen)].root : kCells;
   const uint16_t far = j.probe_far_mm;
   Bounds b;
-  for (uint32_t cr = 0; cr < kCellRows; ++cr) {
-    for (uint32_t cc = 0; cc < kCellCols; ++cc) {
+  for (uint32_t cr = box.row_min; cr <= box.row_max; ++cr) {
+    for (uint32_t cc = box.col_min; cc <= box.col_max; ++cc) {
       const uint32_t c = cr * kCellCols + cc;
       const uint32_t top = 2 * cr * kWidth + 2 * cc;
       if (!foreground_cell(a, c)) {
@@ -240,17 +246,18 @@ bool PersonJob::Validate() const {
          person_depth.data && person_depth.size >= kPixels && cell_depth.data &&
          cell_depth.size >= kCells && cell_flags.data && cell_flags.size >= kCells &&
          cell_parent.data && cell_parent.size >= kCells && cell_size.data &&
-         cell_size.size >= kCells && candidates.data && candidates.size >= kMaxCandidates &&
-         state && result && camera.focal_q16 > 0;
+         cell_size.size >= kCells && candidates.data && candidates.size >= kMaxCandidates && box &&
+         box->col_max < kCellCols && box->row_max < kCellRows && state && result &&
+         camera.focal_q16 > 0;
 }
 
 bool PersonJob::Run() const {
   if (!Validate()) return false;
   *result = PersonResult{};
   const Arrays a = arrays_of(*this);
-  join_cells(a);
-  const uint32_t n = measure(*this, a);
-  write_mask(*this, a, choose(*this, n));
+  join_cells(a, *box);
+  const uint32_t n = measure(*this, a, *box);
+  write_mask(*this, a, *box, choose(*this, n));
   return true;
 }
 

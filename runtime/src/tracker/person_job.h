@@ -17,7 +17,10 @@
 // Out: the final mask (kMaskPerson for the person's pixels: foreground, in one of the
 // person's cells and within join_depth_mm of that cell's depth; kMaskForeground for the
 // other foreground) and the person's depth image for the forest (their depth, probe_far_mm
-// everywhere else).
+// everywhere else). Only the cells inside the foreground's box are visited: outside it the
+// mask is already 0, and the person's depth image already far, as long as it starts far
+// (the tracker's reset fills it so) and every frame's person lies inside that frame's box
+// (they do: the next frame's box holds the cells the person was in).
 #pragma once
 
 #include <stdint.h>
@@ -62,6 +65,7 @@ struct PersonJob {
   Span<uint16_t> person_depth;      // out: 320 x 240
   Span<const uint16_t> cell_depth;  // kCells, the foreground job's
   Span<const uint8_t> cell_flags;   // kCells, the foreground job's
+  const CellBox* box = nullptr;     // the foreground job's: no cell outside it has anything
   // Scratch: kCells each, and kMaxCandidates.
   Span<uint16_t> cell_parent;
   Span<uint16_t> cell_size;

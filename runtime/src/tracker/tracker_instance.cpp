@@ -49,11 +49,13 @@ void reset_tracker(puppet_tracker* t) {
   memset(t->background, 0, 2 * kPixels);
   memset(t->age, 0, kPixels);
   memset(t->mask, 0, kPixels);
-  memset(t->person_depth, 0, 2 * kPixels);
+  // The person step rewrites only the cells it looks at and relies on the rest being far.
+  for (uint32_t i = 0; i < kPixels; ++i) t->person_depth[i] = t->file.settings->probe_far_mm;
   t->frames = 0;
   t->current = 0;
   t->background_frames = 0;
   t->floor = FloorPlane{};
+  t->box = CellBox{};
   t->person = PersonState{};
   t->skeleton = SkeletonState{};
   t->found = PersonResult{};

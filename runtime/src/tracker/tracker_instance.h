@@ -5,6 +5,7 @@
 
 #include <stdint.h>
 
+#include "tracker/cells.h"
 #include "tracker/floor_plane.h"
 #include "tracker/mean_shift_job.h"
 #include "tracker/person_job.h"
@@ -42,6 +43,7 @@ struct puppet_tracker {
   uint32_t current;            // depth[current] is the last step's working image
   uint32_t background_frames;  // frames learned so far (up to the settings' count)
   puppet::rt::tracker::FloorPlane floor;
+  puppet::rt::tracker::CellBox box;  // the foreground step's, for the person step
   puppet::rt::tracker::PersonState person;
   puppet::rt::tracker::SkeletonState skeleton;
   // The last step's results, for the trace.

@@ -5,10 +5,11 @@
 //
 // Kept between frames: the working image of this frame and the last (the background's
 // stability test reads both; the trace shows this one), the background and its adoption
-// ages, the mask, the samples and their parts (the trace shows them until the next step).
-// The frame's scratch: the person's depth image for the forest, and one region that the
-// foreground and person steps' cells use first (with the floor fit's points, at the end of
-// learning), and the forest's votes then.
+// ages, the mask, the samples and their parts (the trace shows them until the next step),
+// and the person's depth image for the forest (far outside the person: the person step
+// rewrites only the cells it visits). The frame's scratch: one region that the foreground
+// and person steps' cells use first (with the floor fit's points, at the end of learning),
+// and the forest's votes then.
 #pragma once
 
 #include <stdint.h>
@@ -26,8 +27,8 @@ struct TrackerLayout {
   uint32_t mask = 0;           // uint8[320 * 240]
   uint32_t sample_pixel = 0;   // uint32[sample_pixels]
   uint32_t sample_part = 0;    // uint8[sample_pixels]
+  uint32_t person_depth = 0;   // uint16[320 * 240]
   // The frame's scratch.
-  uint32_t person_depth = 0;  // uint16[320 * 240]
   uint32_t shared = 0;        // the region below, in turn:
   uint32_t cell_depth = 0;    //   the foreground and person steps: uint16[kCells]
   uint32_t cell_flags = 0;    //     uint8[kCells]

@@ -49,6 +49,7 @@ void find_foreground(puppet_tracker& t, bool removed) {
   fg.mask = {t.mask, kPixels};
   fg.cell_flags = {t.cell_flags, kCells};
   fg.cell_depth = {t.cell_depth, kCells};
+  fg.box = &t.box;
   fg.background_removed = removed;
   fg.learning = learning;
   fg.slow_tick = (t.frames & 7u) == 7u;
@@ -78,6 +79,7 @@ void find_person(puppet_tracker& t) {
   job.cell_flags = {t.cell_flags, kCells};
   job.cell_parent = {t.cell_parent, kCells};
   job.cell_size = {t.cell_size, kCells};
+  job.box = &t.box;
   job.candidates = {t.candidates, kMaxCandidates};
   job.camera = camera_of(s);
   job.join_depth_mm = s.join_depth_mm;
