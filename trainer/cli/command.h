@@ -13,5 +13,6 @@ void add_match(CLI::App& app, int& exit_code);
 void add_fit(CLI::App& app, int& exit_code);
 void add_eval(CLI::App& app, int& exit_code);
 void add_render(CLI::App& app, int& exit_code);
+void add_tracker(CLI::App& app, int& exit_code);
 
 }  // namespace puppet::trainer::cli

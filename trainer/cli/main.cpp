@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cli::add_fit(app, exit_code);
   cli::add_eval(app, exit_code);
   cli::add_render(app, exit_code);
+  cli::add_tracker(app, exit_code);
 
   try {
     app.parse(argc, argv);

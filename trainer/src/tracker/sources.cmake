@@ -11,6 +11,10 @@ target_sources(puppet_trainer PRIVATE
   src/tracker/forest/leaf_votes.cpp
   src/tracker/forest/tree_builder.cpp
   src/tracker/forest/forest_predict.cpp
+  src/tracker/export/export_forest.cpp
+  src/tracker/training/fit_tracker.cpp
+  src/tracker/eval/tracker_eval.cpp
+  src/tracker/eval/eval_picture.cpp
 )
 # The tracker file's one writer and the defaults the trainer and the runtime's tests start
 # from (src/tracker/export/). A library of its own, so that the runtime's tracker tests link
