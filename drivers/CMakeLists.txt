@@ -46,8 +46,10 @@ add_library(puppet_driver_io STATIC
   io/motion_csv.cpp
   io/motion_file_sink.cpp
   io/depth_image.cpp
+  io/tracker_input.cpp
+  io/tracker_session.cpp
 )
-target_link_libraries(puppet_driver_io PUBLIC puppet_kinect puppet_formats
+target_link_libraries(puppet_driver_io PUBLIC puppet_kinect puppet_formats puppet_runtime
                                        PRIVATE puppet_desktop_options)
 
 add_executable(puppet-run cli/main.cpp)

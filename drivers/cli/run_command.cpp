@@ -1,5 +1,6 @@
-// `puppet-run MODEL RECORDING [--out OUT] [--classes FILE.csv] [--osc HOST:PORT] [--realtime]`:
-// the runtime over a recording, each step's output frame fed to every sink asked for
+// `puppet-run MODEL RECORDING [--out OUT] [--classes FILE.csv] [--osc HOST:PORT] [--realtime]`
+// `[--tracker TRACKER]`: the runtime over a recording (with --tracker: a depth file, tracked
+// first, io/tracker_session.h), each step's output frame fed to every sink asked for
 // (io/motion_sink.h): --out writes the character's motion as BVH, glTF (.gltf, .glb) or CSV
 // by OUT's extension, --classes the class in force per frame, --osc streams each frame as one
 // OSC bundle over UDP (io/osc_sink.h has the addresses). At least one of --out and --osc.
@@ -23,6 +24,7 @@
 #include "inputs/inputs.h"
 #include "io/motion_file_sink.h"
 #include "io/osc_sink.h"
+#include "io/tracker_session.h"
 #include "model_file.h"
 #include "runtime_frames.h"
 
@@ -30,9 +32,18 @@ namespace puppet::drivers::cli {
 namespace {
 
 struct RunArgs {
-  std::string model, recording, out, classes, osc;
+  std::string model, recording, out, classes, osc, tracker;
   bool realtime = false;
 };
+
+// The user frames: the recording as it is, or with --tracker the depth file tracked first
+// (the same frames `puppet-run track` would write).
+formats::Recording user_frames(const RunArgs& a) {
+  if (a.tracker.empty()) return formats::load_user_frames(a.recording);
+  io::TrackerSession tracker(a.tracker);
+  io::DepthFileInput depth(a.recording);
+  return io::track_depth_file(tracker, depth, a.tracker);
+}
 
 void print_summary(const RunArgs& a, const io::OscSink* osc) {
   if (!a.out.empty()) {
@@ -70,7 +81,7 @@ int run_model(const RunArgs& a) {
   if (!a.out.empty()) sinks.push_back(std::make_unique<io::MotionFileSink>(a.out, skeleton, kRate));
   if (!a.classes.empty()) sinks.push_back(std::make_unique<io::ClassesFileSink>(a.classes));
 
-  const formats::Recording recording = formats::load_user_frames(a.recording);
+  const formats::Recording recording = user_frames(a);
   require_kinect_v1(recording, a.recording);
   std::vector<std::int32_t> rotations(4 * std::size_t{character.joints()});
   puppet_character_pose pose{};
@@ -121,6 +132,8 @@ void add_run(CLI::App& app, int& exit_code) {
   app.add_option("--classes", args->classes, "Also write frame,class per frame to this CSV");
   app.add_option("--osc", args->osc,
                  "Stream each frame as one OSC bundle over UDP to HOST:PORT (docs/cli.md)");
+  app.add_option("--tracker", args->tracker,
+                 "RECORDING is depth (.pdepth, MSR .mat): track it with this tracker file first");
   app.add_flag("--realtime", args->realtime,
                "Send the frames at the model's rate (30 fps), not as fast as they come");
   app.callback([args, &exit_code] {

@@ -11,6 +11,11 @@
 
 namespace puppet::formats {
 
+// MSR Action3D's depth maps count about 5 mm per unit, not millimetres: measured against the
+// reference skeletons (the heads' and hands' joints lie a few cm behind the surface at that
+// scale; docs/tracker.md, "Real depth"). Every reader of those maps as millimetres uses it.
+constexpr double kMsrMillimetresPerCount = 5.0;
+
 struct DepthSequence {
   std::size_t width = 0, height = 0;
   // Frame-major, row-major within a frame (row 0 the top):
@@ -24,6 +29,11 @@ struct DepthSequence {
   std::map<std::string, std::string> metadata;
   double fps = 15;
 };
+
+// Frame `frame` of an MSR sequence in millimetres (value * mm_per_count, rounded, capped at
+// 65535); 0 stays 0 (background).
+std::vector<std::uint16_t> msr_frame_mm(const DepthSequence& sequence, std::size_t frame,
+                                        double mm_per_count = kMsrMillimetresPerCount);
 
 // Parses a level-5 MAT-file: the 3-D or 2-D numeric array named `depth`, else the first
 // named 2-D or 3-D real numeric array, as rows x cols (x frames), column-major. Throws

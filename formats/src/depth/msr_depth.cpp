@@ -1,7 +1,9 @@
 // MSR Action3D depth maps as MAT v5 files: which variable is the depth array, MATLAB's
 // column-major rows x cols x frames to puppet's frame-major row-major layout, and the labels
 // in the file name aAA_sSS_eEE (the same labels the skeleton importer gives its twin file).
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "core/files.h"
 #include "datasets/datasets.h"
@@ -89,6 +91,17 @@ DepthSequence parse_msr_depth_mat(std::string_view bytes, const std::string& fil
 
 DepthSequence read_msr_depth_mat(const std::string& path) {
   return parse_msr_depth_mat(read_file(path), path);
+}
+
+std::vector<std::uint16_t> msr_frame_mm(const DepthSequence& sequence, std::size_t frame,
+                                        double mm_per_count) {
+  const std::size_t n = sequence.width * sequence.height;
+  std::vector<std::uint16_t> mm(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double z = sequence.values[frame * n + i] * mm_per_count;
+    mm[i] = static_cast<std::uint16_t>(std::min(65535.0, std::round(z)));
+  }
+  return mm;
 }
 
 }  // namespace puppet::formats

@@ -86,15 +86,11 @@ SequenceScore evaluate_sequence(const std::vector<std::uint8_t>& file,
   }
   SequenceScore score;
   score.name = pair.stem;
-  const std::size_t w = depth.width, h = depth.height, n = w * h;
-  std::vector<std::uint16_t> mm(n);
+  const std::size_t w = depth.width, h = depth.height;
   const std::size_t frames = depth.frame_count();
   const int keep = options.pictures_per_sequence;
   for (std::size_t f = 0; f < frames; ++f) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double z = depth.values[f * n + i] * options.mm_per_count;
-      mm[i] = static_cast<std::uint16_t>(std::min(65535.0, std::round(z)));
-    }
+    const std::vector<std::uint16_t> mm = formats::msr_frame_mm(depth, f, options.mm_per_count);
     puppet_depth_image image{};
     image.pixels = mm.data();
     image.width = static_cast<std::uint16_t>(w);

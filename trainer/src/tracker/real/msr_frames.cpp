@@ -149,22 +149,17 @@ std::vector<LabelledFrame> read_msr_frames(const DepthSkeletonPair& pair, const 
     LabelledFrame out;
     out.width = static_cast<int>(w);
     out.height = static_cast<int>(h);
-    out.depth_mm.assign(w * h, 0);
     out.part.assign(w * h, kNoPart);
     for (int j = 0; j < 20; ++j) {
       out.joints[static_cast<std::size_t>(j)] = s.position_mm[static_cast<std::size_t>(j)];
       out.confidence[static_cast<std::size_t>(j)] =
           s.state[static_cast<std::size_t>(j)] == formats::TrackingState::Tracked ? 1.0 : 0.0;
     }
+    out.depth_mm = formats::msr_frame_mm(l.depth, f, options.mm_per_count);
     for (std::size_t i = 0; i < w * h; ++i) {
-      const std::uint16_t v = l.depth.values[f * w * h + i];
-      if (!v) continue;
-      const double z = v * options.mm_per_count;
-      if (z <= 0 || z >= 65535) continue;
-      const auto mm = static_cast<std::uint16_t>(std::lround(z));
-      out.depth_mm[i] = mm;
-      const formats::Vec3 p =
-          camera.point_at(static_cast<double>(i % w), static_cast<double>(i / w), mm);
+      if (!out.depth_mm[i]) continue;
+      const formats::Vec3 p = camera.point_at(static_cast<double>(i % w), static_cast<double>(i / w),
+                                              out.depth_mm[i]);
       out.part[i] = label_point(p, out.joints);
     }
     out.source = pair.stem + "#" + std::to_string(f);

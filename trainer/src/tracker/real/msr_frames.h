@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "depth/depth_maps.h"
 #include "tracker/depth_camera.h"
 #include "tracker/labelled_frame.h"
 
@@ -33,9 +34,7 @@ std::vector<DepthSkeletonPair> find_msr_pairs(const std::string& depth_dir,
                                               const std::set<int>& subjects,
                                               std::size_t* unpaired = nullptr);
 
-// The MSR Action3D depth maps' scale, as fit_depth_scale measured it on the public data
-// (docs/tracker.md, "Real depth"): the default where no fit is asked for.
-constexpr double kMsrMillimetresPerCount = 5.0;
+using formats::kMsrMillimetresPerCount;  // the default where no fit is asked for
 
 struct DepthScaleFit {
   double mm_per_count = kMsrMillimetresPerCount;
