@@ -60,6 +60,7 @@ int run_fit(const FitArgs& a) {
                         {"votes_dropped", r.exported.votes_dropped},
                         {"max_depth", r.exported.max_depth},
                         {"bytes", r.exported.bytes},
+                        {"check", r.check.describe()},
                         {"seconds_data", r.seconds_data},
                         {"seconds_forest", r.seconds_forest}};
     std::printf("%s\n", j.dump(2).c_str());
@@ -79,7 +80,8 @@ int run_fit(const FitArgs& a) {
               r.exported.votes);
   if (r.exported.votes_dropped)
     std::printf(" (%zu lightest dropped for the budget)", r.exported.votes_dropped);
-  std::printf("\n  %llu bytes (budget %llu)\n", static_cast<unsigned long long>(r.exported.bytes),
+  std::printf("\n  export check: %s\n", r.check.describe().c_str());
+  std::printf("  %llu bytes (budget %llu)\n", static_cast<unsigned long long>(r.exported.bytes),
               static_cast<unsigned long long>(recipe.budget_bytes));
   return 0;
 }

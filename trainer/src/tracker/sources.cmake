@@ -12,6 +12,7 @@ target_sources(puppet_trainer PRIVATE
   src/tracker/forest/tree_builder.cpp
   src/tracker/forest/forest_predict.cpp
   src/tracker/export/export_forest.cpp
+  src/tracker/export/check_export.cpp
   src/tracker/training/fit_tracker.cpp
   src/tracker/eval/tracker_eval.cpp
   src/tracker/eval/eval_picture.cpp

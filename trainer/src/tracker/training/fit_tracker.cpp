@@ -46,14 +46,30 @@ DepthCamera camera_of(const formats::TrackerRecipe& r) {
   return c;
 }
 
-// The frames of `batch` and, when asked, their mirror images, into the set.
+constexpr std::size_t kCheckEvery = 97;  // one frame in so many is kept for the export check
+
+// The frames of `batch` and, when asked, their mirror images, into the set; every
+// kCheckEvery-th frame of the set also into `check`.
 void add_batch(TrainingSet& set, std::vector<LabelledFrame> batch, bool mirror,
-               const DepthCamera& camera, const SamplingOptions& sampling, const Random& random) {
+               const DepthCamera& camera, const SamplingOptions& sampling, const Random& random,
+               std::vector<LabelledFrame>& check) {
   if (mirror) {
     const std::size_t n = batch.size();
     for (std::size_t i = 0; i < n; ++i) batch.push_back(mirrored(batch[i], camera.center_x));
   }
+  for (std::size_t i = 0; i < batch.size(); ++i) {
+    if ((set.images.size() + i) % kCheckEvery == 0) check.push_back(batch[i]);
+  }
   add_frames(set, batch, camera, sampling, random);
+}
+
+PredictOptions predict_options(const TrackerContents& c) {
+  PredictOptions p;
+  p.sample_pixels = c.settings.sample_pixels;
+  p.far_mm = c.settings.probe_far_mm;
+  p.iterations = c.settings.mean_shift_iterations;
+  for (std::size_t j = 0; j < 20; ++j) p.bandwidth_mm[j] = c.joints[j].bandwidth_mm;
+  return p;
 }
 
 }  // namespace
@@ -68,6 +84,7 @@ TrackerFit fit_tracker(const formats::TrackerRecipe& recipe, const ProgressFn& p
   const Random root(recipe.seed);
   const Random sample_stream = root.fork(1);
   TrainingSet set;
+  std::vector<LabelledFrame> check;
   const auto t0 = std::chrono::steady_clock::now();
 
   if (recipe.real.present) {
@@ -94,7 +111,7 @@ TrackerFit fit_tracker(const formats::TrackerRecipe& recipe, const ProgressFn& p
       report(progress, "tracker data: real depth", i, pairs.size());
       std::vector<LabelledFrame> frames = read_msr_frames(pairs[i], camera, options);
       rep.real_frames += frames.size();
-      add_batch(set, std::move(frames), recipe.real.mirror, camera, sampling, sample_stream);
+      add_batch(set, std::move(frames), recipe.real.mirror, camera, sampling, sample_stream, check);
     }
     rep.real_sequences = pairs.size();
   }
@@ -109,6 +126,14 @@ TrackerFit fit_tracker(const formats::TrackerRecipe& recipe, const ProgressFn& p
   fit.forest = train_forest(set, forest_options(recipe), progress);
   rep.seconds_forest = since(t1);
   fit.contents = export_forest(fit.forest, recipe, camera, &rep.exported);
+  report(progress, "tracker export: the runtime beside the double path", 0, check.size());
+  rep.check = check_export(fit.contents, fit.forest, check, camera, predict_options(fit.contents));
+  if (!rep.check.passed()) {
+    throw std::invalid_argument(
+        "the runtime does not run the exported tracker as the trainer's "
+        "double path does: " +
+        rep.check.describe());
+  }
   return fit;
 }
 

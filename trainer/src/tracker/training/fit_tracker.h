@@ -8,6 +8,7 @@
 
 #include "classify/progress.h"
 #include "project/tracker_recipe.h"
+#include "tracker/export/check_export.h"
 #include "tracker/export/export_forest.h"
 #include "tracker/forest/forest.h"
 #include "tracker/real/msr_frames.h"
@@ -20,6 +21,7 @@ struct TrackerFitReport {
   bool scale_fitted = false;
   DepthScaleFit scale;  // the real depth's mm per count, measured or given
   ExportSummary exported;
+  ExportCheck check;  // the runtime on the export beside the double path
   double seconds_data = 0, seconds_forest = 0;
 };
 
@@ -30,7 +32,8 @@ struct TrackerFit {
 };
 
 // Throws formats::FormatError for unreadable data, std::invalid_argument for a recipe whose
-// data or budget cannot make a tracker.
+// data or budget cannot make a tracker, or an export the runtime does not run as the double
+// path does (a bug: the check's numbers say what differs).
 TrackerFit fit_tracker(const formats::TrackerRecipe& recipe, const ProgressFn& progress = {});
 
 }  // namespace puppet::trainer::tracker

@@ -1,0 +1,43 @@
+// The export's check, before the file is written: the runtime itself runs the exported
+// records on frames the trainer holds, beside the trainer's double-precision path on the
+// forest as it was grown, and the two must agree (tracker-notes: the runtime is exact, the
+// double path is the reference). What is compared is what the runtime can be held to: the
+// samples it evaluates and the parts it gives them (exactly: the trees grew on the runtime's
+// integer split rule, so a difference is a bug), and each joint's vote mode, within a bound
+// that quantisation explains (votes rounded to whole mm and weights to 1/255).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "tracker/depth_camera.h"
+#include "tracker/export/tracker_file.h"
+#include "tracker/forest/forest.h"
+#include "tracker/forest/forest_predict.h"
+#include "tracker/labelled_frame.h"
+
+namespace puppet::trainer::tracker {
+
+struct ExportCheck {
+  std::size_t frames = 0;
+  std::size_t samples = 0, sample_mismatches = 0;  // sample pixels or parts that differ
+  std::size_t joints = 0;                          // joint modes compared
+  double mean_mode_difference_mm = 0, worst_mode_difference_mm = 0;
+  std::size_t modes_apart = 0;  // farther apart than `mode_tolerance_mm`
+  bool passed() const;
+  std::string describe() const;
+};
+
+struct ExportCheckOptions {
+  double mode_tolerance_mm = 20;    // a mode farther than this from the double path's ...
+  double modes_apart_share = 0.02;  // ... in at most this share of the joints
+};
+
+// Runs both on `frames` (person-only depth, as the runtime's background-removed input).
+// Throws std::invalid_argument when the runtime refuses the contents.
+ExportCheck check_export(const TrackerContents& contents, const ForestD& forest,
+                         const std::vector<LabelledFrame>& frames, const DepthCamera& camera,
+                         const PredictOptions& predict, const ExportCheckOptions& options = {});
+
+}  // namespace puppet::trainer::tracker
