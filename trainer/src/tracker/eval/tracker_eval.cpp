@@ -29,7 +29,7 @@ struct Workspace {
 
 // A left/right pair counts as swapped when the crossed assignment is nearer the reference
 // than the straight one by more than 5 cm, with the two reference joints at least 10 cm
-// apart (closer than that, the sides are not told apart by position).
+// apart (closer than that, the sides are not told apart by position) and both confident.
 bool swapped(const std::array<Vec3, 20>& ref, const puppet_user_frame& out, int l, int r) {
   const Vec3 pl = to_vec(out.position_mm[l]), pr = to_vec(out.position_mm[r]);
   if (formats::norm(ref[static_cast<std::size_t>(l)] - ref[static_cast<std::size_t>(r)]) < 100)
