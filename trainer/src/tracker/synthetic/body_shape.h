@@ -1,0 +1,75 @@
+// A parametric body for synthetic depth: the Kinect v1 skeleton's bone lengths and the
+// sizes of the volumes laid around it (body_volumes.h), sampled from ranges that cover
+// children (about 1 m) to tall adults (about 2 m), thin to heavy builds and loose clothes.
+//
+// Lengths are the skeleton's as a Kinect-style tracker reports it (joint centre to joint
+// centre), not anatomical ones: a pose retargeted to the body keeps its bone directions and
+// takes these lengths. The default proportions and girths are the ones measured against the
+// real MSR Action3D silhouettes and their reference skeletons (docs/tracker/synthetic.md).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "tracker/synthetic/random_stream.h"
+
+namespace puppet::trainer::tracker::synthetic {
+
+struct BodyShape {
+  double height_mm = 1750;  // standing, floor to crown
+  // The bone ending at joint j (Kinect v1 order), mm; [HipCenter] is 0. Left and right
+  // bones are equal.
+  std::array<double, 20> bone_mm{};
+
+  // Half-sizes of the bare body, mm (the volumes' radii). Widths are across the body
+  // (left-right), depths front to back.
+  double head_half_width = 78, head_half_depth = 95, head_half_height = 110;
+  double neck_radius = 55;
+  double chest_half_width = 165, chest_half_depth = 110;
+  double waist_half_width = 140, waist_half_depth = 100;
+  double pelvis_half_width = 165, pelvis_half_depth = 110;
+  double shoulder_radius = 55;  // the upper arm at the shoulder, and the shoulder's cap
+  double elbow_radius = 42, wrist_radius = 30;
+  double hand_half_width = 45, hand_half_thickness = 22, hand_extra_mm = 40;  // past the hand joint
+  double thigh_radius = 80, knee_radius = 55, ankle_radius = 38;
+  double foot_half_width = 45, foot_half_height = 35, foot_extra_mm = 40;  // past the foot joint
+
+  // Loose clothes: added to the torso, arm and leg radii (not the head, hands, feet).
+  double clothing_mm = 0;
+  // A skirt or coat: 0 for none, else how far down the thighs it reaches (0..1 of the thigh)
+  // and how much wider than the hips it flares at the hem.
+  double skirt_length = 0, skirt_flare_mm = 0;
+};
+
+// The range each body parameter is sampled from: uniform in [lo, hi] unless said otherwise.
+struct Range {
+  double lo = 0, hi = 0;
+  double sample(RandomStream& r) const { return r.uniform(lo, hi); }
+};
+
+struct BodyRanges {
+  Range height_mm{1000, 2000};
+  // Each bone group's length as a factor on the proportions of an adult of that height
+  // (torso: spine and neck bones; shoulders: the clavicle bones; hips: hip centre to hip).
+  Range torso_length{0.92, 1.08}, arm_length{0.93, 1.07}, leg_length{0.94, 1.06};
+  Range shoulder_width{0.85, 1.15}, hip_width{0.75, 1.15}, head_length{0.85, 1.15};
+  // Build: a factor on every girth (thin 0.8 .. heavy 1.35), then each girth group alone.
+  Range build{0.85, 1.3};
+  Range torso_girth{0.9, 1.12}, limb_girth{0.88, 1.15}, torso_depth{0.85, 1.2};
+  Range head_size{0.92, 1.1};
+  Range clothing_mm{0, 35};
+  double skirt_probability = 0.1;
+  Range skirt_length{0.4, 1.0}, skirt_flare_mm{20, 120};
+};
+
+// The bone lengths of an adult of `height_mm` with average proportions (children's heads are
+// relatively larger and their legs shorter: the proportions shift with height).
+std::array<double, 20> average_bones(double height_mm);
+
+// An average body of the given height (the girths scaled with it).
+BodyShape average_body(double height_mm);
+
+// One body from the ranges. Deterministic in `random`'s state.
+BodyShape sample_body(const BodyRanges& ranges, RandomStream& random);
+
+}  // namespace puppet::trainer::tracker::synthetic
