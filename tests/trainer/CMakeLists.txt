@@ -26,3 +26,4 @@ puppet_add_test(test_classify_evaluation SOURCES test_classify_evaluation.cpp cl
 puppet_add_test(test_classify_realdata SOURCES test_classify_realdata.cpp classify_realdata.cpp LIBS puppet_trainer REALDATA)
 add_executable(bench_classifier bench_classifier.cpp classify_realdata.cpp)
 target_link_libraries(bench_classifier PRIVATE puppet_trainer puppet_test_main puppet_desktop_options)
+add_subdirectory(tracker)

@@ -56,12 +56,15 @@ BodyShape average_body(double h) {
   const double head = 1 - 0.15 * childlike(h);
   b.height_mm = h;
   b.bone_mm = average_bones(h);
-  for (double* v : {&b.head_half_width, &b.head_half_depth, &b.head_half_height}) *v *= head;
-  for (double* v : {&b.neck_radius, &b.chest_half_width, &b.chest_half_depth, &b.waist_half_width,
-                    &b.waist_half_depth, &b.pelvis_half_width, &b.pelvis_half_depth,
-                    &b.shoulder_radius, &b.elbow_radius, &b.wrist_radius, &b.hand_half_width,
-                    &b.hand_half_thickness, &b.hand_extra_mm, &b.thigh_radius, &b.knee_radius,
-                    &b.ankle_radius, &b.foot_half_width, &b.foot_half_height, &b.foot_extra_mm}) {
+  for (double* v : {&b.head_half_width, &b.head_half_depth, &b.head_half_height, &b.head_drop_mm}) {
+    *v *= head;
+  }
+  for (double* v :
+       {&b.neck_radius,      &b.chest_half_width,  &b.chest_half_depth,  &b.waist_half_width,
+        &b.waist_half_depth, &b.pelvis_half_width, &b.pelvis_half_depth, &b.shoulder_radius,
+        &b.elbow_radius,     &b.wrist_radius,      &b.hand_half_width,   &b.hand_half_thickness,
+        &b.hand_extra_mm,    &b.thigh_radius,      &b.knee_radius,       &b.ankle_radius,
+        &b.thigh_inset_mm,   &b.foot_half_width,   &b.foot_half_height,  &b.foot_extra_mm}) {
     *v *= s;
   }
   return b;
@@ -105,7 +108,9 @@ BodyShape sample_body(const BodyRanges& r, RandomStream& random) {
                     &b.thigh_radius, &b.knee_radius, &b.ankle_radius}) {
     *v *= limb_girth;
   }
-  for (double* v : {&b.head_half_width, &b.head_half_depth, &b.head_half_height}) *v *= head;
+  for (double* v : {&b.head_half_width, &b.head_half_depth, &b.head_half_height, &b.head_drop_mm}) {
+    *v *= head;
+  }
   b.clothing_mm = r.clothing_mm.sample(random);
   if (random.chance(r.skirt_probability)) {
     b.skirt_length = r.skirt_length.sample(random);

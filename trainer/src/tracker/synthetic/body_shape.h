@@ -24,6 +24,9 @@ struct BodyShape {
   // Half-sizes of the bare body, mm (the volumes' radii). Widths are across the body
   // (left-right), depths front to back.
   double head_half_width = 78, head_half_depth = 95, head_half_height = 110;
+  // How far the head's centre lies below the head joint, along the neck: the reference
+  // tracker puts the joint in the upper half of the head (docs/tracker/synthetic.md).
+  double head_drop_mm = 60;
   double neck_radius = 55;
   double chest_half_width = 165, chest_half_depth = 110;
   double waist_half_width = 140, waist_half_depth = 100;
@@ -32,6 +35,9 @@ struct BodyShape {
   double elbow_radius = 42, wrist_radius = 30;
   double hand_half_width = 45, hand_half_thickness = 22, hand_extra_mm = 40;  // past the hand joint
   double thigh_radius = 80, knee_radius = 55, ankle_radius = 38;
+  // The thigh's solid starts this far in from the hip joint, toward the midline: the
+  // reference tracker puts its hip joints near the silhouette's sides.
+  double thigh_inset_mm = 0;
   double foot_half_width = 45, foot_half_height = 35, foot_extra_mm = 40;  // past the foot joint
 
   // Loose clothes: added to the torso, arm and leg radii (not the head, hands, feet).

@@ -26,9 +26,10 @@ std::uint32_t bits(std::initializer_list<BodyPart> parts) {
   return b;
 }
 
-Volume tagged(Volume v, BodyPart part, std::uint32_t accepts) {
+Volume tagged(Volume v, BodyPart part, std::uint32_t accepts, std::uint32_t adjoining) {
   v.part = part;
   v.accepts = accepts | (1u << part);
+  v.adjoining = adjoining & ~v.accepts;
   return v;
 }
 
@@ -68,12 +69,13 @@ void add_limbs(const BodyShape& b, const Joints& j, const TorsoFrame& torso, con
                std::vector<Volume>& out) {
   const double cloth = b.clothing_mm;
   const Vec3 &sh = j[s.shoulder], &el = j[s.elbow], &wr = j[s.wrist], &ha = j[s.hand];
+  const std::uint32_t chest = bits({kTorsoUpperLeft, kTorsoUpperRight});
   out.push_back(tagged(round_cone(sh, sh, b.shoulder_radius + cloth, b.shoulder_radius + cloth),
-                       s.shoulder_part, bits({s.upper_arm})));
+                       s.shoulder_part, bits({s.upper_arm}), chest));
   out.push_back(tagged(round_cone(sh, el, b.shoulder_radius + cloth, b.elbow_radius + cloth),
-                       s.upper_arm, 0));
+                       s.upper_arm, 0, chest | bits({s.shoulder_part, s.forearm})));
   out.push_back(tagged(round_cone(el, wr, b.elbow_radius + cloth, b.wrist_radius + 0.5 * cloth),
-                       s.forearm, 0));
+                       s.forearm, 0, bits({s.upper_arm, s.hand_part})));
   // The hand: flat, its breadth in the plane the elbow bends in (a hand held thumb up).
   const Vec3 hand_dir = unit_or(ha - wr, unit_or(wr - el, -torso.up));
   const Vec3 hinge = formats::cross(unit_or(el - sh, -torso.up), hand_dir);
@@ -83,13 +85,15 @@ void add_limbs(const BodyShape& b, const Joints& j, const TorsoFrame& torso, con
   out.push_back(tagged(
       elliptic_round_cone(wr, ha + hand_dir * b.hand_extra_mm, 0.8 * b.hand_half_width,
                           b.hand_half_width, breadth, b.hand_half_thickness / b.hand_half_width, 1),
-      s.hand_part, 0));
+      s.hand_part, 0, bits({s.forearm})));
 
-  const Vec3 &hp = j[s.hip], &kn = j[s.knee], &an = j[s.ankle], &ft = j[s.foot];
+  const Vec3 &kn = j[s.knee], &an = j[s.ankle], &ft = j[s.foot];
+  const Vec3 hip_mid = (j[kv1::HipLeft] + j[kv1::HipRight]) * 0.5;
+  const Vec3 hp = j[s.hip] + unit_or(hip_mid - j[s.hip], Vec3{}) * b.thigh_inset_mm;
   out.push_back(tagged(round_cone(hp, kn, b.thigh_radius + cloth, b.knee_radius + cloth), s.thigh,
-                       bits({s.hip_part})));
-  out.push_back(
-      tagged(round_cone(kn, an, b.knee_radius + cloth, b.ankle_radius + cloth), s.shin, 0));
+                       bits({s.hip_part}), bits({kTorsoLowerLeft, kTorsoLowerRight, s.shin})));
+  out.push_back(tagged(round_cone(kn, an, b.knee_radius + cloth, b.ankle_radius + cloth), s.shin, 0,
+                       bits({s.thigh, s.foot_part})));
   // The foot: from the heel, a little behind and below the ankle, to past the foot joint,
   // broad across and low.
   const Vec3 shin_dir = unit_or(an - kn, -torso.up);
@@ -100,7 +104,7 @@ void add_limbs(const BodyShape& b, const Joints& j, const TorsoFrame& torso, con
       tagged(elliptic_round_cone(heel, ft + foot_dir * b.foot_extra_mm, 0.85 * b.foot_half_width,
                                  b.foot_half_width, torso.pelvis_across,
                                  b.foot_half_height / b.foot_half_width, 1),
-             s.foot_part, 0));
+             s.foot_part, 0, bits({s.shin})));
 }
 
 }  // namespace
@@ -113,6 +117,8 @@ std::vector<Volume> body_volumes(const BodyShape& b, const Joints& j) {
   const std::uint32_t torso_parts =
       bits({kTorsoUpperLeft, kTorsoUpperRight, kTorsoLowerLeft, kTorsoLowerRight, kShoulderLeft,
             kShoulderRight, kHipLeft, kHipRight});
+  const std::uint32_t upper_arms = bits({kUpperArmLeft, kUpperArmRight});
+  const std::uint32_t thighs = bits({kThighLeft, kThighRight});
 
   // Torso: the chest piece from the waist to just under the shoulders' line, with a flat
   // cap whose top lies a little above that line; the pelvis piece from below the hip
@@ -126,23 +132,26 @@ std::vector<Volume> body_volumes(const BodyShape& b, const Joints& j) {
   out.push_back(
       tagged(elliptic_round_cone(waist, chest_top, waist_w, chest_w, t.chest_across,
                                  0.5 * (chest_d / chest_w + waist_d / waist_w), kChestCap),
-             kTorsoUpperLeft, torso_parts));
+             kTorsoUpperLeft, torso_parts, upper_arms | bits({kHead})));
   const Vec3 pelvis_bottom = t.hips - t.up * (0.25 * pelvis_w);
   out.push_back(tagged(elliptic_round_cone(pelvis_bottom, waist, pelvis_w, waist_w, t.pelvis_across,
                                            pelvis_d / pelvis_w, kPelvisCap),
-                       kTorsoLowerLeft, torso_parts));
+                       kTorsoLowerLeft, torso_parts, thighs));
 
-  // Neck and head: the head an ellipsoid about the head joint, upright along the neck.
+  // Neck and head: the head an ellipsoid below the head joint, upright along the neck.
   const Vec3 head_up = unit_or(j[kv1::Head] - t.shoulders, t.up);
   const Vec3 head_across = unit_or(without(t.chest_across, head_up), t.chest_across);
   const Vec3 head_depth = formats::cross(head_across, head_up);
   const Vec3 neck_base = t.shoulders + t.up * (0.3 * b.shoulder_radius);
-  const Vec3 neck_top = j[kv1::Head] - head_up * (0.5 * b.head_half_height);
+  const Vec3 head_centre = j[kv1::Head] - head_up * b.head_drop_mm;
+  const Vec3 neck_top = head_centre - head_up * (0.5 * b.head_half_height);
   out.push_back(tagged(round_cone(neck_base, neck_top, b.neck_radius, 0.9 * b.neck_radius), kHead,
-                       bits({kTorsoUpperLeft, kTorsoUpperRight, kShoulderLeft, kShoulderRight})));
-  out.push_back(tagged(ellipsoid(j[kv1::Head], head_across, head_up, head_depth,
+                       bits({kTorsoUpperLeft, kTorsoUpperRight, kShoulderLeft, kShoulderRight}),
+                       0));
+  out.push_back(tagged(ellipsoid(head_centre, head_across, head_up, head_depth,
                                  {b.head_half_width, b.head_half_height, b.head_half_depth}),
-                       kHead, 0));
+                       kHead, 0,
+                       bits({kTorsoUpperLeft, kTorsoUpperRight, kShoulderLeft, kShoulderRight})));
 
   add_limbs(b, j, t, kLeft, out);
   add_limbs(b, j, t, kRight, out);
@@ -152,7 +161,7 @@ std::vector<Volume> body_volumes(const BodyShape& b, const Joints& j) {
     const Vec3 hem = t.hips + (knees - t.hips) * b.skirt_length;
     out.push_back(tagged(elliptic_round_cone(t.hips, hem, pelvis_w, pelvis_w + b.skirt_flare_mm,
                                              t.pelvis_across, pelvis_d / pelvis_w, 0.3),
-                         kHipLeft, torso_parts | bits({kThighLeft, kThighRight})));
+                         kHipLeft, torso_parts | thighs, bits({kShinLeft, kShinRight})));
   }
   return out;
 }

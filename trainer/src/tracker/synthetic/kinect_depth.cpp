@@ -50,6 +50,21 @@ bool at_discontinuity(const DepthHits& hits, int col, int row, double jump) {
   return false;
 }
 
+// Whether the pixel at window position k is hit and has a 4-neighbour that is not, or
+// lies more than `jump` farther.
+bool nearer_side_of_edge(const std::vector<double>& z, const PixelWindow& w, int col, int row,
+                         double jump) {
+  const double here = z[w.index(col, row)];
+  if (here == kNoHit) return false;
+  const int dc[4] = {1, -1, 0, 0}, dr[4] = {0, 0, 1, -1};
+  for (int k = 0; k < 4; ++k) {
+    const int c = col + dc[k], r = row + dr[k];
+    if (c < w.col0 || r < w.row0 || c >= w.col0 + w.cols || r >= w.row0 + w.rows) continue;
+    if (z[w.index(c, r)] > here + jump) return true;  // a miss is kNoHit: farther than anything
+  }
+  return false;
+}
+
 }  // namespace
 
 double millimetres_from_raw(double raw) {
@@ -109,6 +124,44 @@ PixelJitter make_jitter(const PixelWindow& window, const SensorSettings& s, Rand
     for (float& v : *field) v = std::clamp(static_cast<float>(v * s.jitter_px), -1.5f, 1.5f);
   }
   return j;
+}
+
+void bleed_edges(DepthHits& hits, const SensorSettings& s, RandomStream& random) {
+  if (s.bleed_px <= 0) return;
+  constexpr double kMost = 3;
+  const PixelWindow& w = hits.window;
+  std::vector<float> reach = smooth_field(w.cols, w.rows, s.bleed_cell_px, random);
+  for (float& v : reach)
+    v = static_cast<float>(std::clamp(s.bleed_px + s.bleed_spread_px * v, 0.0, kMost));
+  // The depths and solids before any spreading, over the window.
+  std::vector<double> z(w.size());
+  std::vector<std::int16_t> solid(w.size());
+  for (int row = w.row0; row < w.row0 + w.rows; ++row) {
+    for (int col = w.col0; col < w.col0 + w.cols; ++col) {
+      z[w.index(col, row)] = hits.depth_mm[at(hits.width, col, row)];
+      solid[w.index(col, row)] = hits.solid[at(hits.width, col, row)];
+    }
+  }
+  const int r = static_cast<int>(kMost);
+  for (int row = w.row0; row < w.row0 + w.rows; ++row) {
+    for (int col = w.col0; col < w.col0 + w.cols; ++col) {
+      if (!nearer_side_of_edge(z, w, col, row, s.edge_jump_mm)) continue;
+      const double near = z[w.index(col, row)];
+      for (int rr = std::max(w.row0, row - r); rr <= std::min(w.row0 + w.rows - 1, row + r); ++rr) {
+        for (int cc = std::max(w.col0, col - r); cc <= std::min(w.col0 + w.cols - 1, col + r);
+             ++cc) {
+          const std::size_t k = w.index(cc, rr);
+          const double d2 = (cc - col) * (cc - col) + (rr - row) * (rr - row);
+          if (z[k] <= near + s.edge_jump_mm || d2 > reach[k] * reach[k]) continue;
+          const std::size_t i = at(hits.width, cc, rr);
+          if (near < hits.depth_mm[i]) {
+            hits.depth_mm[i] = near;
+            hits.solid[i] = solid[w.index(col, row)];
+          }
+        }
+      }
+    }
+  }
 }
 
 SensorImage measure(const DepthHits& hits, const DepthCamera& camera, const SensorSettings& s,

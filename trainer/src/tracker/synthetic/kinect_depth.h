@@ -39,11 +39,17 @@ struct SensorSettings {
   double noise_scale = 1;           // a factor on the model's sigma (0: no noise)
   double noise_smooth_share = 0.7;  // the share of the noise variance that is smooth ...
   int noise_cell_px = 4;            // ... over cells of this many pixels
-  double jitter_px = 0.5;           // standard deviation of the rays' shifts (0: none)
-  int jitter_cell_px = 2;           // the shifts' correlation length
+  double jitter_px = 0.3;           // standard deviation of the rays' shifts (0: none)
+  int jitter_cell_px = 4;           // the shifts' correlation length
   bool shadows = true;
   double baseline_mm = 75;
-  double edge_dropout = 0.25;  // chance that a pixel at a depth discontinuity has no reading
+  // The nearer side of a depth edge spreads over the farther by about this many pixels
+  // (varying smoothly along the edge by the spread, over cells of bleed_cell_px): the
+  // correlation window matches the nearer surface's dots past its edge, so real
+  // silhouettes are wider than the body (docs/tracker/synthetic.md). At most 3 pixels.
+  double bleed_px = 1.0, bleed_spread_px = 0.4;
+  int bleed_cell_px = 3;
+  double edge_dropout = 0.05;  // chance that a pixel at a depth discontinuity has no reading
   double edge_jump_mm = 60;    // a neighbour this much nearer or farther (or none) is one
   double holes_per_frame = 0;  // random holes (blobs of no reading) on what is seen
   double hole_radius_px = 2;   // the largest hole's radius
@@ -59,6 +65,10 @@ struct SensorImage {
   std::vector<std::uint16_t> raw;  // 11-bit disparity, kNoReading where none
   std::vector<std::uint16_t> mm;   // the raw value's depth, rounded; 0 where none
 };
+
+// The nearer side of every depth edge in `hits` spread over the farther side (bleed_px);
+// a pixel it covers takes the nearer depth and solid. Call before `measure`.
+void bleed_edges(DepthHits& hits, const SensorSettings& settings, RandomStream& random);
 
 // The sensor's reading of the true depth `hits` (over the whole image; noise is drawn over
 // the hits' window only, where anything can have been hit).

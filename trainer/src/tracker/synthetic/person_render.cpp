@@ -8,6 +8,7 @@ namespace puppet::trainer::tracker::synthetic {
 void LabelAgreement::add(const LabelAgreement& o) {
   pixels += o.pixels;
   agreeing += o.agreeing;
+  adjoining += o.adjoining;
   for (std::size_t p = 0; p < shown.size(); ++p) {
     shown[p] += o.shown[p];
     agreed[p] += o.agreed[p];
@@ -23,6 +24,7 @@ LabelledFrame render_person(const BodyShape& body, const Joints& joints, const D
   const PixelJitter jitter = make_jitter(window, sensor, random);
   DepthHits hits = empty_hits(camera, window, jitter);
   cast_solids(solids, camera, hits);
+  bleed_edges(hits, sensor, random);
   const SensorImage seen = measure(hits, camera, sensor, random);
 
   LabelledFrame f;
@@ -51,6 +53,8 @@ LabelledFrame render_person(const BodyShape& body, const Joints& joints, const D
         if (agrees) {
           ++agreement->agreeing;
           ++agreement->agreed[v.part];
+        } else if ((v.adjoining >> part) & 1u) {
+          ++agreement->adjoining;
         }
       }
     }

@@ -17,13 +17,17 @@
 namespace puppet::trainer::tracker::synthetic {
 
 // How often the labelling rule gave a pixel a part the solid its ray hit stands for
-// (volume.h, `accepts`): the check that the solids lie where the rule expects the body.
+// (volume.h, `accepts`), or at least a part adjoining it (`adjoining`): the check that the
+// solids lie where the rule expects the body.
 struct LabelAgreement {
-  std::size_t pixels = 0, agreeing = 0;
+  std::size_t pixels = 0, agreeing = 0, adjoining = 0;
   // Per solid's own part: pixels that solid showed, and how many of those the rule agreed on.
   std::array<std::size_t, kPartCount> shown{}, agreed{};
   void add(const LabelAgreement& o);
   double fraction() const { return pixels ? static_cast<double>(agreeing) / pixels : 1.0; }
+  double adjoining_fraction() const {
+    return pixels ? static_cast<double>(agreeing + adjoining) / pixels : 1.0;
+  }
 };
 
 // A foreground cut that also takes what lies within `height_mm` of the floor (the floor

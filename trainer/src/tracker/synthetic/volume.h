@@ -23,10 +23,10 @@ struct Volume {
   formats::Vec3 row[3];
   double length = 0;                // local z of the second sphere's centre (the first is at 0)
   double radius0 = 1, radius1 = 1;  // local radii of the two spheres
-  // The part this solid is of (for the hit-shape picture) and the parts the labelling rule
-  // may give its surface (bit p set: part p), for the agreement check.
+  // The part this solid is of, the parts the labelling rule should give its surface (bit p
+  // set: part p), and those adjoining them (a bone sharing a joint), for the agreement check.
   std::uint8_t part = 0;
-  std::uint32_t accepts = 0;
+  std::uint32_t accepts = 0, adjoining = 0;
   // World bounding box.
   formats::Vec3 low, high;
 };

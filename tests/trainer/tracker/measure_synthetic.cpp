@@ -1,0 +1,205 @@
+// measure_synthetic: the synthetic depth's figures, printed (docs/tracker/synthetic.md).
+//   measure_synthetic figures [STEP]  calibration against MSR Action3D (s01-s04, s07, s08):
+//                                     the default body, then the girths fitted, per subject
+//                                     and over all
+//   measure_synthetic sheet PATH      real frames beside the same skeletons rendered, and
+//                                     training frames, as one PNG
+//   measure_synthetic speed [FRAMES]  rendering time per training frame, 1 and 2 threads
+// Not a test: it reads ../shared/data and its timings vary with the machine's load.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "test_paths.h"
+#include "tracker/picture/frame_picture.h"
+#include "tracker/synthetic/calibration.h"
+#include "tracker/synthetic/training_frames.h"
+
+using namespace puppet;
+using namespace puppet::trainer::tracker;
+using namespace puppet::trainer::tracker::synthetic;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::vector<DepthSkeletonPair> calibration_pairs(const std::set<int>& subjects) {
+  return find_msr_pairs(test::shared_data("depth/msr-action3d-full"),
+                        test::shared_data("kinect-skeleton/msr-action3d-full"), subjects);
+}
+
+std::vector<LabelledFrame> read_all(const std::vector<DepthSkeletonPair>& pairs, int step) {
+  std::vector<LabelledFrame> out;
+  RealFrameOptions o;
+  o.frame_step = step;
+  for (const auto& p : pairs) {
+    for (auto& f : read_msr_frames(p, DepthCamera{}, o)) out.push_back(std::move(f));
+  }
+  return out;
+}
+
+void print_figures(const char* title, const CalibrationFigures& f) {
+  std::printf("== %s: %zu frames\n", title, f.frames);
+  std::printf("silhouette IoU: mean %.3f, median %.3f, 10th percentile %.3f\n", f.iou_mean,
+              f.iou_median, f.iou_p10);
+  std::printf(
+      "label agreement with the hit solid: %.4f of %zu pixels (%.4f with adjoining "
+      "parts)\n",
+      f.agreement.fraction(), f.agreement.pixels, f.agreement.adjoining_fraction());
+  std::printf("widths, mm (real / synthetic, samples):\n");
+  for (int s = 0; s < kWidthSites; ++s) {
+    std::printf("  %-10s %6.0f / %6.0f  (%zu)\n", width_site_name(s), f.real_width_mm[s],
+                f.synthetic_width_mm[s], f.width_samples[s]);
+  }
+  std::printf("chest surface in front of the skeleton, mm: %.0f / %.0f\n", f.real_chest_front_mm,
+              f.synthetic_chest_front_mm);
+  std::printf("head above its joint, mm: %.0f / %.0f\n", f.real_head_top_mm,
+              f.synthetic_head_top_mm);
+  std::printf("label agreement by solid (the solid's part: pixels, agreeing):\n");
+  for (int p = 0; p < kPartCount; ++p) {
+    if (!f.agreement.shown[p]) continue;
+    std::printf("  %-18s %9zu  %.3f\n", std::string(part_name(p)).c_str(), f.agreement.shown[p],
+                static_cast<double>(f.agreement.agreed[p]) / f.agreement.shown[p]);
+  }
+  std::printf("pixels per frame by part (real / synthetic):\n");
+  for (int p = 0; p < kPartCount; ++p) {
+    std::printf("  %-18s %6.0f / %6.0f\n", std::string(part_name(p)).c_str(), f.real_pixels[p],
+                f.synthetic_pixels[p]);
+  }
+  std::printf("joint depth behind the surface at its pixel, median mm (real / synthetic, n):\n");
+  const auto& names = formats::kinect_v1().names;
+  for (std::size_t j = 0; j < 20; ++j) {
+    if (f.inset_samples[j] < 20) continue;
+    std::printf("  %-15s %5.0f / %5.0f  (%zu)\n", names[j].c_str(), f.real_inset_mm[j],
+                f.synthetic_inset_mm[j], f.inset_samples[j]);
+  }
+  std::printf(
+      "neighbour depth differences (real / synthetic): same %.3f / %.3f, 1-25 mm "
+      "%.3f / %.3f, > 100 mm %.4f / %.4f\n",
+      f.real_texture.zero, f.synthetic_texture.zero, f.real_texture.small,
+      f.synthetic_texture.small, f.real_texture.jump, f.synthetic_texture.jump);
+  std::printf(
+      "edge: edge pixels per pixel %.3f / %.3f, spikes per 1000 edge %.1f / %.1f, holes "
+      "per 1000 %.2f / %.2f\n\n",
+      f.real_edge.edge_per_pixel, f.synthetic_edge.edge_per_pixel, f.real_edge.spikes_per_1000_edge,
+      f.synthetic_edge.spikes_per_1000_edge, f.real_edge.holes_per_1000,
+      f.synthetic_edge.holes_per_1000);
+}
+
+void print_girths(const char* who, const BodyShape& b) {
+  std::printf(
+      "%-8s chest %5.1f x %5.1f  waist %5.1f x %5.1f  pelvis %5.1f x %5.1f  head %5.1f "
+      "drop %5.1f  shoulder %4.1f elbow %4.1f wrist %4.1f  thigh %4.1f knee %4.1f ankle "
+      "%4.1f inset %4.1f\n",
+      who, b.chest_half_width, b.chest_half_depth, b.waist_half_width, b.waist_half_depth,
+      b.pelvis_half_width, b.pelvis_half_depth, b.head_half_width, b.head_drop_mm,
+      b.shoulder_radius, b.elbow_radius, b.wrist_radius, b.thigh_radius, b.knee_radius,
+      b.ankle_radius, b.thigh_inset_mm);
+}
+
+int figures(int step) {
+  CalibrationOptions o;
+  const std::vector<LabelledFrame> all = read_all(calibration_pairs(calibration_subjects()), step);
+  print_figures("default body", compare_frames(all, DepthCamera{}, o));
+  std::printf("girths fitted (half widths and depths, radii, mm):\n");
+  print_girths("default", o.body);
+  for (int s : calibration_subjects()) {
+    const std::vector<LabelledFrame> mine = read_all(calibration_pairs({s}), step);
+    char who[16];
+    std::snprintf(who, sizeof who, "s%02d", s);
+    print_girths(who, fit_girths(mine, DepthCamera{}, o, 3));
+  }
+  CalibrationOptions fitted = o;
+  fitted.body = fit_girths(all, DepthCamera{}, o, 3);
+  print_girths("all", fitted.body);
+  std::printf("\n");
+  print_figures("fitted body (all subjects)", compare_frames(all, DepthCamera{}, fitted));
+  std::vector<LabelledFrame> some;
+  for (std::size_t k = 0; k < all.size(); k += 3) some.push_back(all[k]);
+  fitted.sensor = fit_sensor(some, DepthCamera{}, fitted);
+  const SensorSettings& s = fitted.sensor;
+  std::printf(
+      "sensor fitted: noise scale %.2f, smooth share %.2f over %d px; jitter %.2f px; "
+      "bleed %.2f px, spread %.2f; edge dropout %.2f; shadows %s\n\n",
+      s.noise_scale, s.noise_smooth_share, s.noise_cell_px, s.jitter_px, s.bleed_px,
+      s.bleed_spread_px, s.edge_dropout, s.shadows ? "on" : "off");
+  print_figures("fitted body and sensor", compare_frames(all, DepthCamera{}, fitted));
+  return 0;
+}
+
+int sheet(const std::string& path) {
+  std::vector<formats::RgbImage> pictures;
+  PictureOptions po;
+  po.crop_width = 110;
+  po.crop_height = 200;
+  po.style = PictureStyle::Depth;
+  CalibrationOptions o;
+  const FloorCut no_cut{{0, 1, 0}, 1e9, 0};
+  const char* stems[] = {"a01_s01_e01", "a05_s02_e02", "a13_s03_e01",
+                         "a14_s04_e02", "a16_s07_e01", "a20_s08_e03"};
+  for (const char* stem : stems) {
+    const auto pairs = calibration_pairs({});
+    for (const auto& p : pairs) {
+      if (p.stem != stem) continue;
+      RealFrameOptions ro;
+      const auto frames = read_msr_frames(p, DepthCamera{}, ro);
+      const LabelledFrame& real = frames[frames.size() / 2];
+      RandomStream r(7);
+      const LabelledFrame syn =
+          render_person(o.body, real.joints, DepthCamera{}, o.sensor, no_cut, r);
+      pictures.push_back(frame_picture(real, DepthCamera{}, po));
+      pictures.push_back(frame_picture(syn, DepthCamera{}, po));
+    }
+  }
+  SyntheticRecipe recipe;
+  recipe.frames = 12;
+  recipe.poses.sampled = 3000;
+  recipe.poses.performers = 2;
+  recipe.body_count = 20;
+  for (const LabelledFrame& f : render_training_frames(recipe)) {
+    pictures.push_back(frame_picture(f, DepthCamera{}, po));
+  }
+  formats::write_png(path, picture_sheet(pictures, 6));
+  std::printf(
+      "wrote %s: rows 1-2 real | synthetic with the same skeleton, pairs; rows 3-4 "
+      "training frames\n",
+      path.c_str());
+  return 0;
+}
+
+int speed(std::size_t frames) {
+  SyntheticRecipe recipe;
+  recipe.frames = frames;
+  for (int threads : {1, 2}) {
+    recipe.threads = threads;
+    const auto t0 = Clock::now();
+    const PoseSet poses = collect_poses(recipe.poses, recipe.seed);
+    const double pose_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    const auto t1 = Clock::now();
+    std::size_t pixels = 0;
+    const SyntheticSummary s = for_each_training_frame(recipe, [&](std::size_t, LabelledFrame&& f) {
+      for (auto z : f.depth_mm) pixels += z != 0;
+    });
+    const double all_s = std::chrono::duration<double>(Clock::now() - t1).count();
+    std::printf(
+        "%d thread(s): poses %.2f s (%zu candidates -> %zu kept: %zu performed, %zu "
+        "sampled); %zu frames in %.2f s with the poses: %.2f ms a frame after the "
+        "poses, %.0f person pixels a frame, label agreement %.4f\n",
+        threads, pose_s, poses.candidates, poses.poses.size(), poses.from_performers, poses.sampled,
+        frames, all_s, 1000 * (all_s - pose_s) / frames, static_cast<double>(pixels) / frames,
+        s.agreement.fraction());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string what = argc > 1 ? argv[1] : "";
+  if (what == "figures") return figures(argc > 2 ? std::atoi(argv[2]) : 5);
+  if (what == "sheet" && argc > 2) return sheet(argv[2]);
+  if (what == "speed") return speed(argc > 2 ? static_cast<std::size_t>(std::atol(argv[2])) : 400);
+  std::fprintf(stderr, "usage: measure_synthetic figures [STEP] | sheet PATH | speed [FRAMES]\n");
+  return 2;
+}
