@@ -1,3 +1,9 @@
-# The tracker's training side: synthetic depth and its pictures.
+# The tracker's training side: synthetic depth, its sensor model, scenes and pictures.
+puppet_add_test(test_synthetic_geometry SOURCES test_synthetic_geometry.cpp LIBS puppet_trainer)
+puppet_add_test(test_synthetic_sensor SOURCES test_synthetic_sensor.cpp LIBS puppet_trainer)
+puppet_add_test(test_synthetic_poses SOURCES test_synthetic_poses.cpp LIBS puppet_trainer)
+puppet_add_test(test_synthetic_frames SOURCES test_synthetic_frames.cpp LIBS puppet_trainer)
+puppet_add_test(test_synthetic_scene SOURCES test_synthetic_scene.cpp LIBS puppet_trainer)
+# The calibration figures (and the bounds the realdata test holds them to) printed in full.
 add_executable(measure_synthetic measure_synthetic.cpp)
 target_link_libraries(measure_synthetic PRIVATE puppet_trainer puppet_test_main puppet_desktop_options)

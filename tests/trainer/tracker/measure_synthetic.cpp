@@ -6,6 +6,7 @@
 //                                     training frames, as one PNG
 //   measure_synthetic speed [FRAMES]  rendering time per training frame, 1 and 2 threads
 // Not a test: it reads ../shared/data and its timings vary with the machine's load.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -98,33 +99,130 @@ void print_girths(const char* who, const BodyShape& b) {
       b.ankle_radius, b.thigh_inset_mm);
 }
 
-int figures(int step) {
+// The body the calibration started from: girths guessed from anthropometry, the head about
+// its joint, no bleed; the Kinect v1 as the published models have it.
+CalibrationOptions first_guess() {
   CalibrationOptions o;
+  BodyShape& b = o.body;
+  b.head_half_width = 78, b.head_half_depth = 95, b.head_half_height = 110, b.head_drop_mm = 0;
+  b.chest_half_width = 165, b.chest_half_depth = 110;
+  b.waist_half_width = 140, b.waist_half_depth = 100;
+  b.pelvis_half_width = 165, b.pelvis_half_depth = 110;
+  b.shoulder_radius = 55, b.elbow_radius = 42, b.wrist_radius = 30;
+  b.thigh_radius = 80, b.knee_radius = 55, b.ankle_radius = 38, b.thigh_inset_mm = 0;
+  o.sensor = SensorSettings{};
+  o.sensor.bleed_px = 0;
+  return o;
+}
+
+// An effective girth of sampled adults (1.6 to 1.9 m): the 5th, 50th and 95th percentiles.
+void print_sampled(const char* what, double (*of)(const BodyShape&)) {
+  BodyRanges r;
+  r.height_mm = {1600, 1900};
+  std::vector<double> v;
+  for (std::uint64_t k = 0; k < 4000; ++k) {
+    RandomStream random = RandomStream::stream(99, k);
+    v.push_back(of(sample_body(r, random)));
+  }
+  std::sort(v.begin(), v.end());
+  std::printf("  %-22s %6.1f %6.1f %6.1f\n", what, v[v.size() / 20], v[v.size() / 2],
+              v[v.size() * 19 / 20]);
+}
+
+// The reference skeletons' median bone lengths per subject as fractions of a height taken
+// as the head joint's height over the lowest foot joint plus 130 mm.
+void print_bones(int step) {
+  std::printf(
+      "bone / height, medians of the reference skeletons (spine, neck, head, clavicle, "
+      "upper arm, forearm, hand, hip, thigh, shin, foot):\n");
+  const int bones[] = {1, 2, 3, 4, 5, 6, 7, 12, 13, 14, 15};
+  const auto ratios = [&](const std::vector<LabelledFrame>& frames, const char* who) {
+    std::printf("  %-8s", who);
+    std::vector<double> h;
+    for (const auto& f : frames) {
+      const auto& j = f.joints;
+      h.push_back(j[3].y - std::min(j[15].y, j[19].y) + 130);
+    }
+    std::sort(h.begin(), h.end());
+    const double height = h.empty() ? 1 : h[h.size() / 2];
+    for (int b : bones) {
+      std::vector<double> len;
+      const auto& parents = formats::kinect_v1().parents;
+      for (const auto& f : frames) {
+        len.push_back(formats::norm(
+            f.joints[static_cast<std::size_t>(b)] -
+            f.joints[static_cast<std::size_t>(parents[static_cast<std::size_t>(b)])]));
+      }
+      std::sort(len.begin(), len.end());
+      std::printf(" %.3f", len.empty() ? 0 : len[len.size() / 2] / height);
+    }
+    std::printf("   (height %.0f)\n", height);
+  };
+  for (int s : calibration_subjects()) {
+    char who[16];
+    std::snprintf(who, sizeof who, "s%02d", s);
+    ratios(read_all(calibration_pairs({s}), step), who);
+  }
+  const auto avg = average_bones(1750);
+  std::printf("  %-8s", "model");
+  for (int b : bones) std::printf(" %.3f", avg[static_cast<std::size_t>(b)] / 1750);
+  std::printf(
+      "   (sampled with group factors: torso 0.87-1.19, arms 0.92-1.08, legs 0.93-1.07, "
+      "clavicles 0.85-1.15, hips 0.6-1.2, head 0.85-1.15, feet 0.85-1.25 with the legs)\n\n");
+}
+
+int figures(int step) {
+  CalibrationOptions o = first_guess();
   const std::vector<LabelledFrame> all = read_all(calibration_pairs(calibration_subjects()), step);
-  print_figures("default body", compare_frames(all, DepthCamera{}, o));
+  print_bones(step);
+  print_figures("first guess: anthropometric girths, Kinect v1 by the published models",
+                compare_frames(all, DepthCamera{}, o));
+  // The girths fit with the sensor's bleed on (which widens every silhouette alike) and the
+  // rest of the sensor as the first guess; then the sensor; then the floor cut.
+  o.sensor.bleed_px = 1;
   std::printf("girths fitted (half widths and depths, radii, mm):\n");
-  print_girths("default", o.body);
+  print_girths("start", o.body);
   for (int s : calibration_subjects()) {
     const std::vector<LabelledFrame> mine = read_all(calibration_pairs({s}), step);
     char who[16];
     std::snprintf(who, sizeof who, "s%02d", s);
-    print_girths(who, fit_girths(mine, DepthCamera{}, o, 3));
+    print_girths(who, fit_girths(mine, DepthCamera{}, o, 4));
   }
   CalibrationOptions fitted = o;
-  fitted.body = fit_girths(all, DepthCamera{}, o, 3);
+  fitted.body = fit_girths(all, DepthCamera{}, o, 4);
   print_girths("all", fitted.body);
+  print_girths("library", BodyShape{});
   std::printf("\n");
-  print_figures("fitted body (all subjects)", compare_frames(all, DepthCamera{}, fitted));
   std::vector<LabelledFrame> some;
   for (std::size_t k = 0; k < all.size(); k += 3) some.push_back(all[k]);
   fitted.sensor = fit_sensor(some, DepthCamera{}, fitted);
+  fitted.floor_cut_mm = fit_floor_cut(some, DepthCamera{}, fitted);
   const SensorSettings& s = fitted.sensor;
   std::printf(
       "sensor fitted: noise scale %.2f, smooth share %.2f over %d px; jitter %.2f px; "
-      "bleed %.2f px, spread %.2f; edge dropout %.2f; shadows %s\n\n",
+      "bleed %.2f px, spread %.2f; edge dropout %.2f; shadows %s; floor cut %.0f mm\n\n",
       s.noise_scale, s.noise_smooth_share, s.noise_cell_px, s.jitter_px, s.bleed_px,
-      s.bleed_spread_px, s.edge_dropout, s.shadows ? "on" : "off");
-  print_figures("fitted body and sensor", compare_frames(all, DepthCamera{}, fitted));
+      s.bleed_spread_px, s.edge_dropout, s.shadows ? "on" : "off", fitted.floor_cut_mm);
+  print_figures("fitted girths, sensor and floor cut", compare_frames(all, DepthCamera{}, fitted));
+  CalibrationOptions library;
+  library.floor_cut_mm = fitted.floor_cut_mm;
+  print_figures("the library's defaults (BodyShape{}, msr_like_sensor())",
+                compare_frames(all, DepthCamera{}, library));
+  std::printf(
+      "sampled adults (1.6-1.9 m), effective girths (radius + clothing), mm: 5th, 50th, "
+      "95th percentile\n");
+  print_sampled("chest half width",
+                [](const BodyShape& b) { return b.chest_half_width + b.clothing_mm; });
+  print_sampled("chest half depth",
+                [](const BodyShape& b) { return b.chest_half_depth + b.clothing_mm; });
+  print_sampled("shoulder radius",
+                [](const BodyShape& b) { return b.shoulder_radius + b.clothing_mm; });
+  print_sampled("elbow radius", [](const BodyShape& b) { return b.elbow_radius + b.clothing_mm; });
+  print_sampled("thigh radius", [](const BodyShape& b) { return b.thigh_radius + b.clothing_mm; });
+  print_sampled("knee radius", [](const BodyShape& b) { return b.knee_radius + b.clothing_mm; });
+  print_sampled("head half width", [](const BodyShape& b) { return b.head_half_width; });
+  print_sampled("head drop", [](const BodyShape& b) { return b.head_drop_mm; });
+  print_sampled("thigh inset", [](const BodyShape& b) { return b.thigh_inset_mm; });
   return 0;
 }
 

@@ -19,6 +19,7 @@ target_sources(puppet_trainer PRIVATE
   src/tracker/synthetic/person_render.cpp
   src/tracker/synthetic/training_frames.cpp
   src/tracker/synthetic/calibration.cpp
+  src/tracker/synthetic/scene.cpp
   src/tracker/picture/frame_picture.cpp
 )
 # The sample's performers pose synthetic bodies; frames render on several threads.

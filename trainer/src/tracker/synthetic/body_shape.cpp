@@ -50,7 +50,7 @@ std::array<double, 20> average_bones(double h) {
 
 BodyShape average_body(double h) {
   BodyShape b;  // the member defaults are an average adult of 1.75 m
-  const double s = h / 1750.0;
+  const double s = h / BodyShape{}.height_mm;
   // Heads grow less than the rest of the body: a 1 m child's head is about 85 % of an
   // adult's breadth.
   const double head = 1 - 0.15 * childlike(h);
@@ -87,6 +87,8 @@ BodyShape sample_body(const BodyRanges& r, RandomStream& random) {
     bone[static_cast<std::size_t>(j)] *= arms;
   }
   for (int j : {kv1::HipLeft, kv1::HipRight}) bone[static_cast<std::size_t>(j)] *= hips;
+  const double feet = r.foot_length.sample(random);
+  for (int j : {kv1::FootLeft, kv1::FootRight}) bone[static_cast<std::size_t>(j)] *= feet;
   for (int j : {kv1::KneeLeft, kv1::KneeRight, kv1::AnkleLeft, kv1::AnkleRight, kv1::FootLeft,
                 kv1::FootRight}) {
     bone[static_cast<std::size_t>(j)] *= legs;
@@ -108,9 +110,11 @@ BodyShape sample_body(const BodyRanges& r, RandomStream& random) {
                     &b.thigh_radius, &b.knee_radius, &b.ankle_radius}) {
     *v *= limb_girth;
   }
-  for (double* v : {&b.head_half_width, &b.head_half_depth, &b.head_half_height, &b.head_drop_mm}) {
-    *v *= head;
-  }
+  for (double* v : {&b.head_half_width, &b.head_half_depth, &b.head_half_height}) *v *= head;
+  // Where the head and the thighs sit against their joints: the real subjects differ.
+  const BodyShape adult;
+  b.head_drop_mm = r.head_drop_mm.sample(random) * (b.head_half_width / adult.head_half_width);
+  b.thigh_inset_mm = r.thigh_inset_mm.sample(random) * (b.height_mm / adult.height_mm);
   b.clothing_mm = r.clothing_mm.sample(random);
   if (random.chance(r.skirt_probability)) {
     b.skirt_length = r.skirt_length.sample(random);

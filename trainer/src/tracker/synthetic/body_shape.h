@@ -21,23 +21,25 @@ struct BodyShape {
   // bones are equal.
   std::array<double, 20> bone_mm{};
 
-  // Half-sizes of the bare body, mm (the volumes' radii). Widths are across the body
-  // (left-right), depths front to back.
-  double head_half_width = 78, head_half_depth = 95, head_half_height = 110;
+  // Half-sizes of the body, mm (the volumes' radii). Widths are across the body (left-right),
+  // depths front to back. The defaults are the girths fitted to the real silhouettes of MSR
+  // Action3D's subjects (docs/tracker/synthetic.md): clothed people as a Kinect-like sensor
+  // sees them, a little wider than the body itself.
+  double head_half_width = 63, head_half_depth = 76, head_half_height = 88;
   // How far the head's centre lies below the head joint, along the neck: the reference
-  // tracker puts the joint in the upper half of the head (docs/tracker/synthetic.md).
-  double head_drop_mm = 60;
+  // tracker puts the joint in the upper half of the head.
+  double head_drop_mm = 47;
   double neck_radius = 55;
-  double chest_half_width = 165, chest_half_depth = 110;
-  double waist_half_width = 140, waist_half_depth = 100;
-  double pelvis_half_width = 165, pelvis_half_depth = 110;
-  double shoulder_radius = 55;  // the upper arm at the shoulder, and the shoulder's cap
-  double elbow_radius = 42, wrist_radius = 30;
+  double chest_half_width = 203, chest_half_depth = 140;
+  double waist_half_width = 172, waist_half_depth = 127;
+  double pelvis_half_width = 203, pelvis_half_depth = 140;
+  double shoulder_radius = 86;  // the upper arm at the shoulder, and the shoulder's cap
+  double elbow_radius = 66, wrist_radius = 34;
   double hand_half_width = 45, hand_half_thickness = 22, hand_extra_mm = 40;  // past the hand joint
-  double thigh_radius = 80, knee_radius = 55, ankle_radius = 38;
+  double thigh_radius = 124, knee_radius = 86, ankle_radius = 38;
   // The thigh's solid starts this far in from the hip joint, toward the midline: the
   // reference tracker puts its hip joints near the silhouette's sides.
-  double thigh_inset_mm = 0;
+  double thigh_inset_mm = 86;
   double foot_half_width = 45, foot_half_height = 35, foot_extra_mm = 40;  // past the foot joint
 
   // Loose clothes: added to the torso, arm and leg radii (not the head, hands, feet).
@@ -57,13 +59,15 @@ struct BodyRanges {
   Range height_mm{1000, 2000};
   // Each bone group's length as a factor on the proportions of an adult of that height
   // (torso: spine and neck bones; shoulders: the clavicle bones; hips: hip centre to hip).
-  Range torso_length{0.92, 1.08}, arm_length{0.93, 1.07}, leg_length{0.94, 1.06};
-  Range shoulder_width{0.85, 1.15}, hip_width{0.75, 1.15}, head_length{0.85, 1.15};
-  // Build: a factor on every girth (thin 0.8 .. heavy 1.35), then each girth group alone.
-  Range build{0.85, 1.3};
-  Range torso_girth{0.9, 1.12}, limb_girth{0.88, 1.15}, torso_depth{0.85, 1.2};
-  Range head_size{0.92, 1.1};
-  Range clothing_mm{0, 35};
+  Range torso_length{0.87, 1.19}, arm_length{0.92, 1.08}, leg_length{0.93, 1.07};
+  Range shoulder_width{0.85, 1.15}, hip_width{0.6, 1.2}, head_length{0.85, 1.15};
+  Range foot_length{0.85, 1.25};
+  // Build: a factor on every girth (from slim, bare-armed people to heavier than the average
+  // of the real subjects), then each girth group alone.
+  Range build{0.7, 1.2};
+  Range torso_girth{0.9, 1.12}, limb_girth{0.88, 1.15}, torso_depth{0.88, 1.2};
+  Range head_size{0.8, 1.2}, head_drop_mm{25, 70}, thigh_inset_mm{20, 150};
+  Range clothing_mm{0, 20};
   double skirt_probability = 0.1;
   Range skirt_length{0.4, 1.0}, skirt_flare_mm{20, 120};
 };

@@ -332,6 +332,31 @@ double ratio(const CalibrationFigures& f, WidthSite s) {
 
 }  // namespace
 
+SensorSettings msr_like_sensor() {
+  SensorSettings s;
+  s.noise_scale = 0;
+  s.jitter_px = 0;
+  s.bleed_px = 1;
+  s.bleed_spread_px = 0;
+  s.edge_dropout = 0;
+  s.shadows = false;
+  return s;
+}
+
+double fit_floor_cut(const std::vector<LabelledFrame>& real, const DepthCamera& camera,
+                     const CalibrationOptions& options) {
+  CalibrationOptions o = options;
+  double best = 0, best_miss = 1e30;
+  for (double cut = 0; cut <= 80; cut += 10) {
+    o.floor_cut_mm = cut;
+    const CalibrationFigures f = compare_frames(real, camera, o);
+    const double miss = std::fabs(f.real_pixels[kFootLeft] + f.real_pixels[kFootRight] -
+                                  f.synthetic_pixels[kFootLeft] - f.synthetic_pixels[kFootRight]);
+    if (miss < best_miss) best_miss = miss, best = cut;
+  }
+  return best;
+}
+
 const char* width_site_name(int site) {
   constexpr const char* kNames[kWidthSites] = {"chest",   "hips",  "head", "upper arm",
                                                "forearm", "thigh", "shin"};
@@ -346,11 +371,14 @@ const std::set<int>& calibration_subjects() {
 CalibrationFigures compare_frames(const std::vector<LabelledFrame>& real, const DepthCamera& camera,
                                   const CalibrationOptions& options) {
   Accumulator acc;
-  const FloorCut no_cut{{0, 1, 0}, 1e9, 0};
   for (std::size_t k = 0; k < real.size(); ++k) {
     RandomStream random = RandomStream::stream(options.seed, k);
-    const LabelledFrame synthetic = render_person(options.body, real[k].joints, camera,
-                                                  options.sensor, no_cut, random, &acc.agreement);
+    const Joints& j = real[k].joints;
+    const double floor_y =
+        std::min(j[kv1::FootLeft].y, j[kv1::FootRight].y) - options.body.foot_half_height;
+    const FloorCut cut{{0, 1, 0}, -floor_y, options.floor_cut_mm};
+    const LabelledFrame synthetic =
+        render_person(options.body, j, camera, options.sensor, cut, random, &acc.agreement);
     acc.add(real[k], synthetic, camera);
   }
   return acc.figures();

@@ -76,10 +76,18 @@ struct CalibrationFigures {
   LabelAgreement agreement;  // of the synthetic renders
 };
 
+// The sensor settings the calibration found closest to MSR Action3D's depth: no noise
+// beyond the disparity steps, no jitter, dropouts or shadows, a pixel of bleed.
+SensorSettings msr_like_sensor();
+
 struct CalibrationOptions {
   int frame_step = 5;  // every n-th frame of each pair
   BodyShape body;      // its girths; lengths are the skeleton's
-  SensorSettings sensor;
+  SensorSettings sensor = msr_like_sensor();
+  // The synthetic frame loses what lies within this of the floor, taken as level with the
+  // sensor and as low as the lowest foot joint less the foot's half height (MSR's own
+  // foreground cut took the floor and the soles with it).
+  double floor_cut_mm = 0;
   std::uint64_t seed = 1;
 };
 
@@ -106,6 +114,11 @@ BodyShape fit_girths(const std::vector<LabelledFrame>& real, const DepthCamera& 
 // rays' jitter, dropouts at discontinuities, shadows) against the spikes and holes.
 SensorSettings fit_sensor(const std::vector<LabelledFrame>& real, const DepthCamera& camera,
                           const CalibrationOptions& options);
+
+// The floor cut (CalibrationOptions::floor_cut_mm) that gives the synthetic feet as many
+// pixels as the real ones, by a grid search (0 to 80 mm).
+double fit_floor_cut(const std::vector<LabelledFrame>& real, const DepthCamera& camera,
+                     const CalibrationOptions& options);
 
 // The subjects the calibration may use (never the tracker's test subjects s09, s10).
 const std::set<int>& calibration_subjects();

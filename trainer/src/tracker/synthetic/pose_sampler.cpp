@@ -1,5 +1,6 @@
 #include "tracker/synthetic/pose_sampler.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/joint_sets.h"
@@ -196,9 +197,9 @@ Joints sample_pose(const PoseStyles& s, RandomStream& r) {
   ArmAngles right = sample_arm(r.chance(s.free_arm), r);
   if (r.chance(s.mirrored_arms)) {
     right = left;
-    right.elevation += r.uniform(-8, 8);
+    right.elevation = std::clamp(right.elevation + r.uniform(-8, 8), 0.0, 180.0);
     right.plane += r.uniform(-8, 8);
-    right.elbow += r.uniform(-8, 8);
+    right.elbow = std::clamp(right.elbow + r.uniform(-8, 8), 0.0, 150.0);
   }
   LegAngles left_leg, right_leg;
   sample_legs(s, r, left_leg, right_leg);

@@ -22,16 +22,17 @@ SinCos degrees(double d) {
   return portable_sin_cos(d * (formats::kPi / 180.0));
 }
 
-// The poses of passes [0, passes) through the set, each pass a fresh shuffle.
-std::vector<std::uint32_t> pose_order(std::uint64_t seed, std::size_t poses, std::size_t passes) {
+// The poses of passes [first, first + passes) through the set, each pass a fresh shuffle.
+std::vector<std::uint32_t> pose_order(std::uint64_t seed, std::size_t poses, std::size_t first,
+                                      std::size_t passes) {
   std::vector<std::uint32_t> order;
   order.reserve(poses * passes);
-  for (std::size_t pass = 0; pass < passes; ++pass) {
+  for (std::size_t pass = first; pass < first + passes; ++pass) {
     RandomStream r = RandomStream::stream(seed, kOrderStream, pass);
-    const std::size_t first = order.size();
+    const std::size_t start = order.size();
     for (std::size_t i = 0; i < poses; ++i) order.push_back(static_cast<std::uint32_t>(i));
     for (std::size_t i = poses; i > 1; --i) {  // Fisher-Yates
-      std::swap(order[first + i - 1], order[first + r.below(static_cast<std::uint32_t>(i))]);
+      std::swap(order[start + i - 1], order[start + r.below(static_cast<std::uint32_t>(i))]);
     }
   }
   return order;
@@ -49,17 +50,13 @@ SinCos aimed_pitch(double sensor_height_mm, double middle_mm, double distance_mm
   return p;
 }
 
-struct FrameSetup {
-  std::size_t body = 0;
-  Placement placement;
-  double floor_cut_mm = 0;
-};
-
-FrameSetup frame_setup(const SyntheticRecipe& recipe, const std::vector<BodyShape>& bodies,
-                       std::size_t index) {
+FramePlan plan_with_pose(const SyntheticRecipe& recipe, const PoseSet& poses,
+                         const std::vector<BodyShape>& bodies, std::size_t pose,
+                         std::size_t index) {
   RandomStream r = RandomStream::stream(recipe.seed, kFrameStream, index);
   const PlacementRanges& p = recipe.placement;
-  FrameSetup s;
+  FramePlan s;
+  s.pose = pose;
   s.body = r.below(static_cast<std::uint32_t>(bodies.size()));
   s.placement.yaw = degrees(p.yaw_deg.sample(r));
   s.placement.distance_mm = p.distance_mm.sample(r);
@@ -67,28 +64,25 @@ FrameSetup frame_setup(const SyntheticRecipe& recipe, const std::vector<BodyShap
   const double reach = s.placement.distance_mm * half_width / recipe.camera.focal_px;
   s.placement.lateral_mm = r.uniform(-reach, reach);
   s.placement.sensor.height_mm = p.sensor_height_mm.sample(r);
+  const BodyShape& body = bodies[s.body];
   s.placement.sensor.pitch =
-      aimed_pitch(s.placement.sensor.height_mm, 0.55 * bodies[s.body].height_mm,
-                  s.placement.distance_mm, degrees(p.aim_error_deg.sample(r)));
+      aimed_pitch(s.placement.sensor.height_mm, 0.55 * body.height_mm, s.placement.distance_mm,
+                  degrees(p.aim_error_deg.sample(r)));
   s.floor_cut_mm = p.floor_cut_mm.sample(r);
+  s.sensor = sample_sensor(recipe.sensor, r);
+  s.joints = place(retarget(poses.poses[pose], body.bone_mm), body, s.placement);
   return s;
 }
 
-LabelledFrame render_with_order(const SyntheticRecipe& recipe, const PoseSet& poses,
-                                const std::vector<BodyShape>& bodies,
-                                const std::vector<std::uint32_t>& order, std::size_t index,
-                                LabelAgreement* agreement) {
-  const FrameSetup s = frame_setup(recipe, bodies, index);
-  const BodyShape& body = bodies[s.body];
-  const Joints& pose = poses.poses[order[index]];
-  const Joints joints = place(retarget(pose, body.bone_mm), body, s.placement);
-  const SensorPose& sensor = s.placement.sensor;
-  const FloorCut cut{sensor.floor_normal(), sensor.floor_offset_mm(), s.floor_cut_mm};
+LabelledFrame render_plan(const SyntheticRecipe& recipe, const std::vector<BodyShape>& bodies,
+                          const FramePlan& plan, std::size_t index, LabelAgreement* agreement) {
+  const SensorPose& sensor = plan.placement.sensor;
+  const FloorCut cut{sensor.floor_normal(), sensor.floor_offset_mm(), plan.floor_cut_mm};
   RandomStream noise = RandomStream::stream(recipe.seed, kNoiseStream, index);
-  LabelledFrame f =
-      render_person(body, joints, recipe.camera, recipe.sensor, cut, noise, agreement);
+  LabelledFrame f = render_person(bodies[plan.body], plan.joints, recipe.camera, plan.sensor, cut,
+                                  noise, agreement);
   f.source = "synthetic#" + std::to_string(index);
-  f.subject = static_cast<int>(s.body);
+  f.subject = static_cast<int>(plan.body);
   return f;
 }
 
@@ -105,6 +99,17 @@ void check(const SyntheticRecipe& recipe, const PoseSet& poses) {
 
 }  // namespace
 
+SensorSettings sample_sensor(const SensorRanges& ranges, RandomStream& random) {
+  SensorSettings s = ranges.base;
+  s.noise_scale = ranges.noise_scale.sample(random);
+  s.jitter_px = ranges.jitter_px.sample(random);
+  s.bleed_px = ranges.bleed_px.sample(random);
+  s.edge_dropout = ranges.edge_dropout.sample(random);
+  s.shadows = random.chance(ranges.shadows);
+  s.holes_per_frame = ranges.holes_per_frame.sample(random);
+  return s;
+}
+
 std::vector<BodyShape> recipe_bodies(const SyntheticRecipe& recipe) {
   std::vector<BodyShape> bodies;
   for (std::size_t b = 0; b < recipe.body_count; ++b) {
@@ -114,13 +119,18 @@ std::vector<BodyShape> recipe_bodies(const SyntheticRecipe& recipe) {
   return bodies;
 }
 
+FramePlan plan_frame(const SyntheticRecipe& recipe, const PoseSet& poses,
+                     const std::vector<BodyShape>& bodies, std::size_t index) {
+  check(recipe, poses);
+  const std::size_t n = poses.poses.size();
+  const std::vector<std::uint32_t> pass = pose_order(recipe.seed, n, index / n, 1);
+  return plan_with_pose(recipe, poses, bodies, pass[index % n], index);
+}
+
 LabelledFrame render_training_frame(const SyntheticRecipe& recipe, const PoseSet& poses,
                                     const std::vector<BodyShape>& bodies, std::size_t index,
                                     LabelAgreement* agreement) {
-  check(recipe, poses);
-  const std::vector<std::uint32_t> order =
-      pose_order(recipe.seed, poses.poses.size(), passes_for(index + 1, poses.poses.size()));
-  return render_with_order(recipe, poses, bodies, order, index, agreement);
+  return render_plan(recipe, bodies, plan_frame(recipe, poses, bodies, index), index, agreement);
 }
 
 SyntheticSummary for_each_training_frame(const SyntheticRecipe& recipe, const FrameSink& sink,
@@ -130,7 +140,7 @@ SyntheticSummary for_each_training_frame(const SyntheticRecipe& recipe, const Fr
   check(recipe, summary.poses);
   const std::vector<BodyShape> bodies = recipe_bodies(recipe);
   const std::vector<std::uint32_t> order =
-      pose_order(recipe.seed, summary.poses.poses.size(),
+      pose_order(recipe.seed, summary.poses.poses.size(), 0,
                  passes_for(recipe.frames, summary.poses.poses.size()));
 
   // Batches rendered by every thread, then handed on in order.
@@ -146,8 +156,9 @@ SyntheticSummary for_each_training_frame(const SyntheticRecipe& recipe, const Fr
     const auto work = [&](std::size_t worker) {
       try {
         for (std::size_t k = next++; k < count; k = next++) {
-          frames[k] = render_with_order(recipe, summary.poses, bodies, order, first + k,
-                                        &agreements[worker]);
+          const std::size_t index = first + k;
+          const FramePlan plan = plan_with_pose(recipe, summary.poses, bodies, order[index], index);
+          frames[k] = render_plan(recipe, bodies, plan, index, &agreements[worker]);
         }
       } catch (...) {
         const std::lock_guard<std::mutex> hold(failure_lock);

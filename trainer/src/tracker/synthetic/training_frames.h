@@ -20,11 +20,12 @@
 #include "tracker/synthetic/kinect_depth.h"
 #include "tracker/synthetic/person_render.h"
 #include "tracker/synthetic/pose_set.h"
+#include "tracker/synthetic/posing.h"
 
 namespace puppet::trainer::tracker::synthetic {
 
 struct PlacementRanges {
-  Range distance_mm{1000, 4000};  // the hip centre's distance ahead of the sensor
+  Range distance_mm{1200, 4000};  // the hip centre's distance ahead of the sensor
   double margin_px = 40;          // the hip centre at least this far inside the image's sides
   Range yaw_deg{-70, 70};         // turned from facing the sensor; + toward the person's left
   Range sensor_height_mm{600, 1800};
@@ -33,6 +34,23 @@ struct PlacementRanges {
   Range aim_error_deg{-8, 8};
   Range floor_cut_mm{0, 40};  // the foreground cut takes the soles within this of the floor
 };
+
+// The sensor model per frame: between depth as clean as MSR Action3D's (no noise beyond
+// the disparity steps, no jitter, dropouts or shadows: what the calibration found) and a
+// Kinect v1 by the published models (Khoshelham's noise, half-pixel jitter, shadows,
+// dropouts at edges, holes), so the tracker meets both.
+struct SensorRanges {
+  SensorSettings base;      // what is not sampled
+  Range noise_scale{0, 1};  // on Khoshelham's sigma
+  Range jitter_px{0, 0.35};
+  Range bleed_px{0.6, 1.5};
+  Range edge_dropout{0, 0.1};
+  double shadows = 0.5;  // the share of frames with the projector's shadows
+  Range holes_per_frame{0, 1.5};
+};
+
+// One frame's sensor.
+SensorSettings sample_sensor(const SensorRanges& ranges, RandomStream& random);
 
 struct SyntheticRecipe {
   std::size_t frames = 20000;
@@ -43,7 +61,7 @@ struct SyntheticRecipe {
   BodyRanges bodies;
   std::size_t body_count = 300;  // distinct bodies (a frame's subject is its body's index)
   PlacementRanges placement;
-  SensorSettings sensor;
+  SensorRanges sensor;
 };
 
 // What was made, for the trainer's log and the docs.
@@ -64,6 +82,18 @@ SyntheticSummary for_each_training_frame(const SyntheticRecipe& recipe, const Fr
 std::vector<LabelledFrame> render_training_frames(const SyntheticRecipe& recipe,
                                                   const ProgressFn& progress = {},
                                                   SyntheticSummary* summary = nullptr);
+
+// What frame `index` of the recipe shows: which pose on which body, where, seen by which
+// sensor settings.
+struct FramePlan {
+  std::size_t pose = 0, body = 0;
+  Joints joints{};  // camera space
+  Placement placement;
+  double floor_cut_mm = 0;
+  SensorSettings sensor;
+};
+FramePlan plan_frame(const SyntheticRecipe& recipe, const PoseSet& poses,
+                     const std::vector<BodyShape>& bodies, std::size_t index);
 
 // One frame as the recipe makes frame `index`, given the recipe's poses and bodies (for
 // tests and pictures).
