@@ -4,6 +4,7 @@ puppet_add_test(test_synthetic_sensor SOURCES test_synthetic_sensor.cpp LIBS pup
 puppet_add_test(test_synthetic_poses SOURCES test_synthetic_poses.cpp LIBS puppet_trainer)
 puppet_add_test(test_synthetic_frames SOURCES test_synthetic_frames.cpp LIBS puppet_trainer)
 puppet_add_test(test_synthetic_scene SOURCES test_synthetic_scene.cpp LIBS puppet_trainer)
+puppet_add_test(test_synthetic_realdata SOURCES test_synthetic_realdata.cpp LIBS puppet_trainer REALDATA)
 # The calibration figures (and the bounds the realdata test holds them to) printed in full.
 add_executable(measure_synthetic measure_synthetic.cpp)
 target_link_libraries(measure_synthetic PRIVATE puppet_trainer puppet_test_main puppet_desktop_options)

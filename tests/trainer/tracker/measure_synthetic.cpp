@@ -40,6 +40,15 @@ std::vector<LabelledFrame> read_all(const std::vector<DepthSkeletonPair>& pairs,
   return out;
 }
 
+void print_agreement(const LabelAgreement& a) {
+  std::printf("label agreement by solid (the solid's part: pixels, agreeing):\n");
+  for (int p = 0; p < kPartCount; ++p) {
+    if (!a.shown[p]) continue;
+    std::printf("  %-18s %9zu  %.3f\n", std::string(part_name(p)).c_str(), a.shown[p],
+                static_cast<double>(a.agreed[p]) / a.shown[p]);
+  }
+}
+
 void print_figures(const char* title, const CalibrationFigures& f) {
   std::printf("== %s: %zu frames\n", title, f.frames);
   std::printf("silhouette IoU: mean %.3f, median %.3f, 10th percentile %.3f\n", f.iou_mean,
@@ -57,12 +66,7 @@ void print_figures(const char* title, const CalibrationFigures& f) {
               f.synthetic_chest_front_mm);
   std::printf("head above its joint, mm: %.0f / %.0f\n", f.real_head_top_mm,
               f.synthetic_head_top_mm);
-  std::printf("label agreement by solid (the solid's part: pixels, agreeing):\n");
-  for (int p = 0; p < kPartCount; ++p) {
-    if (!f.agreement.shown[p]) continue;
-    std::printf("  %-18s %9zu  %.3f\n", std::string(part_name(p)).c_str(), f.agreement.shown[p],
-                static_cast<double>(f.agreement.agreed[p]) / f.agreement.shown[p]);
-  }
+  print_agreement(f.agreement);
   std::printf("pixels per frame by part (real / synthetic):\n");
   for (int p = 0; p < kPartCount; ++p) {
     std::printf("  %-18s %6.0f / %6.0f\n", std::string(part_name(p)).c_str(), f.real_pixels[p],
@@ -112,6 +116,7 @@ CalibrationOptions first_guess() {
   b.thigh_radius = 80, b.knee_radius = 55, b.ankle_radius = 38, b.thigh_inset_mm = 0;
   o.sensor = SensorSettings{};
   o.sensor.bleed_px = 0;
+  o.floor_cut_mm = 0;
   return o;
 }
 
@@ -171,15 +176,29 @@ void print_bones(int step) {
       "clavicles 0.85-1.15, hips 0.6-1.2, head 0.85-1.15, feet 0.85-1.25 with the legs)\n\n");
 }
 
+void print_sensor(const char* what, const CalibrationOptions& o) {
+  const SensorSettings& s = o.sensor;
+  std::printf(
+      "%s: noise scale %.2f, smooth share %.2f over %d px; jitter %.2f px; bleed %.2f "
+      "px, spread %.2f; edge dropout %.2f; shadows %s; floor cut %.0f mm\n\n",
+      what, s.noise_scale, s.noise_smooth_share, s.noise_cell_px, s.jitter_px, s.bleed_px,
+      s.bleed_spread_px, s.edge_dropout, s.shadows ? "on" : "off", o.floor_cut_mm);
+}
+
 int figures(int step) {
   CalibrationOptions o = first_guess();
   const std::vector<LabelledFrame> all = read_all(calibration_pairs(calibration_subjects()), step);
   print_bones(step);
   print_figures("first guess: anthropometric girths, Kinect v1 by the published models",
                 compare_frames(all, DepthCamera{}, o));
-  // The girths fit with the sensor's bleed on (which widens every silhouette alike) and the
-  // rest of the sensor as the first guess; then the sensor; then the floor cut.
+  // The sensor first (with the bleed on, which widens every silhouette alike), on the
+  // guessed girths; then the girths with that sensor; then the floor cut; then the sensor
+  // again on the fitted girths.
+  std::vector<LabelledFrame> some;
+  for (std::size_t k = 0; k < all.size(); k += 3) some.push_back(all[k]);
   o.sensor.bleed_px = 1;
+  o.sensor = fit_sensor(some, DepthCamera{}, o);
+  print_sensor("sensor fitted on the guessed girths", o);
   std::printf("girths fitted (half widths and depths, radii, mm):\n");
   print_girths("start", o.body);
   for (int s : calibration_subjects()) {
@@ -193,20 +212,12 @@ int figures(int step) {
   print_girths("all", fitted.body);
   print_girths("library", BodyShape{});
   std::printf("\n");
-  std::vector<LabelledFrame> some;
-  for (std::size_t k = 0; k < all.size(); k += 3) some.push_back(all[k]);
-  fitted.sensor = fit_sensor(some, DepthCamera{}, fitted);
   fitted.floor_cut_mm = fit_floor_cut(some, DepthCamera{}, fitted);
-  const SensorSettings& s = fitted.sensor;
-  std::printf(
-      "sensor fitted: noise scale %.2f, smooth share %.2f over %d px; jitter %.2f px; "
-      "bleed %.2f px, spread %.2f; edge dropout %.2f; shadows %s; floor cut %.0f mm\n\n",
-      s.noise_scale, s.noise_smooth_share, s.noise_cell_px, s.jitter_px, s.bleed_px,
-      s.bleed_spread_px, s.edge_dropout, s.shadows ? "on" : "off", fitted.floor_cut_mm);
+  fitted.sensor = fit_sensor(some, DepthCamera{}, fitted);
+  print_sensor("sensor fitted again on the fitted girths", fitted);
   print_figures("fitted girths, sensor and floor cut", compare_frames(all, DepthCamera{}, fitted));
   CalibrationOptions library;
-  library.floor_cut_mm = fitted.floor_cut_mm;
-  print_figures("the library's defaults (BodyShape{}, msr_like_sensor())",
+  print_figures("the library's defaults (BodyShape{}, msr_like_sensor(), 60 mm floor cut)",
                 compare_frames(all, DepthCamera{}, library));
   std::printf(
       "sampled adults (1.6-1.9 m), effective girths (radius + clothing), mm: 5th, 50th, "
@@ -287,6 +298,10 @@ int speed(std::size_t frames) {
         threads, pose_s, poses.candidates, poses.poses.size(), poses.from_performers, poses.sampled,
         frames, all_s, 1000 * (all_s - pose_s) / frames, static_cast<double>(pixels) / frames,
         s.agreement.fraction());
+    if (threads == 2) {
+      std::printf("label agreement with adjoining parts %.4f\n", s.agreement.adjoining_fraction());
+      print_agreement(s.agreement);
+    }
   }
   return 0;
 }

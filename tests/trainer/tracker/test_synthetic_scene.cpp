@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "tracker/synthetic/calibration.h"
 #include "tracker/synthetic/kinect_depth.h"
 #include "tracker/synthetic/scene.h"
 
@@ -15,14 +16,10 @@ using formats::Vec3;
 
 namespace {
 
-// Quantisation only: no noise, no jitter, nothing bleeding or dropping out.
+// Quantisation only: the clean sensor without its bleed.
 SensorSettings quantised_only() {
-  SensorSettings s;
-  s.noise_scale = 0;
-  s.jitter_px = 0;
+  SensorSettings s = msr_like_sensor();
   s.bleed_px = 0;
-  s.edge_dropout = 0;
-  s.shadows = false;
   return s;
 }
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "tracker/synthetic/calibration.h"
 #include "tracker/synthetic/kinect_depth.h"
 #include "tracker/synthetic/volume.h"
 
@@ -22,14 +23,11 @@ DepthHits wall(const DepthCamera& camera, double z_mm) {
   return h;
 }
 
+// The sensor doing nothing to the true depth but read it.
 SensorSettings bare() {
-  SensorSettings s;
+  SensorSettings s = msr_like_sensor();
   s.quantise = false;
-  s.noise_scale = 0;
-  s.jitter_px = 0;
-  s.shadows = false;
   s.bleed_px = 0;
-  s.edge_dropout = 0;
   return s;
 }
 

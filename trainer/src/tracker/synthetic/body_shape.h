@@ -25,21 +25,21 @@ struct BodyShape {
   // depths front to back. The defaults are the girths fitted to the real silhouettes of MSR
   // Action3D's subjects (docs/tracker/synthetic.md): clothed people as a Kinect-like sensor
   // sees them, a little wider than the body itself.
-  double head_half_width = 63, head_half_depth = 76, head_half_height = 88;
+  double head_half_width = 60, head_half_depth = 73, head_half_height = 84;
   // How far the head's centre lies below the head joint, along the neck: the reference
   // tracker puts the joint in the upper half of the head.
-  double head_drop_mm = 47;
+  double head_drop_mm = 45;
   double neck_radius = 55;
-  double chest_half_width = 203, chest_half_depth = 140;
-  double waist_half_width = 172, waist_half_depth = 127;
-  double pelvis_half_width = 203, pelvis_half_depth = 140;
-  double shoulder_radius = 86;  // the upper arm at the shoulder, and the shoulder's cap
-  double elbow_radius = 66, wrist_radius = 34;
+  double chest_half_width = 187, chest_half_depth = 141;
+  double waist_half_width = 159, waist_half_depth = 128;
+  double pelvis_half_width = 187, pelvis_half_depth = 141;
+  double shoulder_radius = 81;  // the upper arm at the shoulder, and the shoulder's cap
+  double elbow_radius = 62, wrist_radius = 29;
   double hand_half_width = 45, hand_half_thickness = 22, hand_extra_mm = 40;  // past the hand joint
-  double thigh_radius = 124, knee_radius = 86, ankle_radius = 38;
+  double thigh_radius = 118, knee_radius = 81, ankle_radius = 33;
   // The thigh's solid starts this far in from the hip joint, toward the midline: the
   // reference tracker puts its hip joints near the silhouette's sides.
-  double thigh_inset_mm = 86;
+  double thigh_inset_mm = 92;
   double foot_half_width = 45, foot_half_height = 35, foot_extra_mm = 40;  // past the foot joint
 
   // Loose clothes: added to the torso, arm and leg radii (not the head, hands, feet).
@@ -65,8 +65,8 @@ struct BodyRanges {
   // Build: a factor on every girth (from slim, bare-armed people to heavier than the average
   // of the real subjects), then each girth group alone.
   Range build{0.7, 1.2};
-  Range torso_girth{0.9, 1.12}, limb_girth{0.88, 1.15}, torso_depth{0.88, 1.2};
-  Range head_size{0.8, 1.2}, head_drop_mm{25, 70}, thigh_inset_mm{20, 150};
+  Range torso_girth{0.9, 1.15}, limb_girth{0.88, 1.15}, torso_depth{0.88, 1.2};
+  Range head_size{0.78, 1.22}, head_drop_mm{25, 70}, thigh_inset_mm{20, 160};
   Range clothing_mm{0, 20};
   double skirt_probability = 0.1;
   Range skirt_length{0.4, 1.0}, skirt_flare_mm{20, 120};

@@ -4,21 +4,13 @@
 #include <initializer_list>
 
 #include "model/joint_sets.h"
+#include "tracker/synthetic/vectors.h"
 
 namespace puppet::trainer::tracker::synthetic {
 namespace {
 
 using formats::Vec3;
 namespace kv1 = formats::kv1;
-
-Vec3 unit_or(const Vec3& v, const Vec3& fallback) {
-  const double n = formats::norm(v);
-  return n > 1e-9 ? v * (1.0 / n) : fallback;
-}
-
-Vec3 without(const Vec3& v, const Vec3& unit_axis) {
-  return v - unit_axis * formats::dot(v, unit_axis);
-}
 
 std::uint32_t bits(std::initializer_list<BodyPart> parts) {
   std::uint32_t b = 0;

@@ -86,8 +86,8 @@ struct CalibrationOptions {
   SensorSettings sensor = msr_like_sensor();
   // The synthetic frame loses what lies within this of the floor, taken as level with the
   // sensor and as low as the lowest foot joint less the foot's half height (MSR's own
-  // foreground cut took the floor and the soles with it).
-  double floor_cut_mm = 0;
+  // foreground cut took the floor and the soles with it; 60 mm is what fit_floor_cut found).
+  double floor_cut_mm = 60;
   std::uint64_t seed = 1;
 };
 

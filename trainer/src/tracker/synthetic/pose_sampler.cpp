@@ -6,6 +6,7 @@
 #include "model/joint_sets.h"
 #include "tracker/synthetic/body_shape.h"
 #include "tracker/synthetic/portable_trig.h"
+#include "tracker/synthetic/vectors.h"
 
 namespace puppet::trainer::tracker::synthetic {
 namespace {
@@ -21,20 +22,7 @@ SinCos angle(double degrees) {
 }
 
 Vec3 unit(const Vec3& v) {
-  const double n = formats::norm(v);
-  return n > 1e-12 ? v * (1.0 / n) : kUp;
-}
-
-// v turned about the unit axis by the angle (Rodrigues).
-Vec3 rotate(const Vec3& v, const Vec3& axis, SinCos a) {
-  return v * a.cos + formats::cross(axis, v) * a.sin + axis * (formats::dot(axis, v) * (1 - a.cos));
-}
-
-// The unit vector perpendicular to the unit `axis` nearest `hint` (else nearest `second`).
-Vec3 across(const Vec3& axis, const Vec3& hint, const Vec3& second) {
-  const Vec3 p = hint - axis * formats::dot(hint, axis);
-  if (formats::dot(p, p) > 1e-6) return unit(p);
-  return unit(second - axis * formats::dot(second, axis));
+  return unit_or(v, kUp);
 }
 
 struct Torso {
@@ -42,9 +30,9 @@ struct Torso {
   // The upper body's axes: turned by the twist, bent forward, leaned to the right; the lower
   // spine takes half of each.
   Vec3 upper(const Vec3& v, double share = 1) const {
-    Vec3 r = rotate(v, kUp, angle(twist * share));
-    r = rotate(r, kLeft, angle(bend * share));
-    return rotate(r, kFront, angle(lean * share));
+    Vec3 r = rotated(v, kUp, angle(twist * share));
+    r = rotated(r, kLeft, angle(bend * share));
+    return rotated(r, kFront, angle(lean * share));
   }
 };
 
@@ -157,12 +145,12 @@ void place_arm(const Torso& torso, const ArmAngles& a, double side, const ArmJoi
   const SinCos e = angle(a.elevation), p = angle(a.plane);
   const Vec3 upper_arm = torso.upper(kUp * -e.cos + (out * p.cos + kFront * p.sin) * e.sin);
   // The elbow bends toward the front of the arm, turned about it by the twist.
-  const Vec3 bend = rotate(across(upper_arm, torso.upper(kFront), torso.upper(kUp)), upper_arm,
-                           angle(a.twist * side));
+  const Vec3 bend = rotated(perpendicular(upper_arm, torso.upper(kFront), torso.upper(kUp)),
+                            upper_arm, angle(a.twist * side));
   const SinCos k = angle(a.elbow);
   const Vec3 forearm = upper_arm * k.cos + bend * k.sin;
-  const Vec3 hinge = unit(formats::cross(forearm, across(forearm, bend, out)));
-  const Vec3 hand = rotate(forearm, hinge, angle(a.wrist));
+  const Vec3 hinge = unit(formats::cross(forearm, perpendicular(forearm, bend, out)));
+  const Vec3 hand = rotated(forearm, hinge, angle(a.wrist));
   j[ids.elbow] = j[ids.shoulder] + upper_arm * bone[ids.elbow];
   j[ids.wrist] = j[ids.elbow] + forearm * bone[ids.wrist];
   j[ids.hand] = j[ids.wrist] + unit(hand) * bone[ids.hand];
@@ -178,10 +166,10 @@ void place_leg(const LegAngles& l, double side, const LegJoints& ids,
   const SinCos f = angle(l.flexion), a = angle(l.abduction);
   const Vec3 thigh = unit(kUp * (-f.cos * a.cos) + kFront * (f.sin * a.cos) + out * a.sin);
   // The knee bends the shin backward, the thigh's own rotation turning that plane.
-  const Vec3 back = rotate(across(thigh, -kFront, -kUp), thigh, angle(l.rotation * side));
+  const Vec3 back = rotated(perpendicular(thigh, -kFront, -kUp), thigh, angle(l.rotation * side));
   const SinCos k = angle(l.knee);
   const Vec3 shin = thigh * k.cos + back * k.sin;
-  const Vec3 toes = rotate(across(shin, kFront, -back), shin, angle(l.toe_out * side));
+  const Vec3 toes = rotated(perpendicular(shin, kFront, -back), shin, angle(l.toe_out * side));
   const SinCos ft = angle(l.foot);
   j[ids.knee] = j[ids.hip] + thigh * bone[ids.knee];
   j[ids.ankle] = j[ids.knee] + shin * bone[ids.ankle];
@@ -213,7 +201,7 @@ Joints sample_pose(const PoseStyles& s, RandomStream& r) {
   j[kv1::HipCenter] = {0, 0, 0};
   j[kv1::Spine] = torso.upper(kUp, 0.5) * bone[kv1::Spine];
   j[kv1::ShoulderCenter] = j[kv1::Spine] + torso.upper(kUp) * bone[kv1::ShoulderCenter];
-  const Vec3 neck = rotate(rotate(kUp, kLeft, angle(head_pitch)), kFront, angle(head_roll));
+  const Vec3 neck = rotated(rotated(kUp, kLeft, angle(head_pitch)), kFront, angle(head_roll));
   j[kv1::Head] = j[kv1::ShoulderCenter] + torso.upper(neck) * bone[kv1::Head];
   place_arm(torso, left, 1, {kv1::ShoulderLeft, kv1::ElbowLeft, kv1::WristLeft, kv1::HandLeft},
             droop_left, bone, j);

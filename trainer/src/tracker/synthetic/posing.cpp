@@ -5,17 +5,13 @@
 
 #include "model/joint_sets.h"
 #include "tracker/synthetic/body_volumes.h"
+#include "tracker/synthetic/vectors.h"
 
 namespace puppet::trainer::tracker::synthetic {
 namespace {
 
 using formats::Vec3;
 namespace kv1 = formats::kv1;
-
-Vec3 unit_or(const Vec3& v, const Vec3& fallback) {
-  const double n = formats::norm(v);
-  return n > 1e-9 ? v * (1.0 / n) : fallback;
-}
 
 Vec3 turn(const Vec3& p, SinCos a) {
   return {p.x * a.cos + p.z * a.sin, p.y, -p.x * a.sin + p.z * a.cos};

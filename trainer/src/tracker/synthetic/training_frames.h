@@ -53,7 +53,7 @@ struct SensorRanges {
 SensorSettings sample_sensor(const SensorRanges& ranges, RandomStream& random);
 
 struct SyntheticRecipe {
-  std::size_t frames = 20000;
+  std::size_t frames = 10000;  // about 230 KB each when kept (for_each_training_frame keeps none)
   std::uint64_t seed = 1;
   int threads = 2;
   DepthCamera camera;

@@ -3,25 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tracker/synthetic/vectors.h"
+
 namespace puppet::trainer::tracker::synthetic {
 namespace {
 
 using formats::Vec3;
-
-Vec3 unit(const Vec3& v) {
-  const double n = formats::norm(v);
-  return n > 0 ? v * (1.0 / n) : Vec3{0, 0, 1};
-}
-
-// A unit vector perpendicular to the unit `axis`, as close to `hint` as can be.
-Vec3 perpendicular(const Vec3& axis, const Vec3& hint) {
-  Vec3 p = hint - axis * formats::dot(hint, axis);
-  if (formats::dot(p, p) < 1e-12) {
-    const Vec3 other = std::fabs(axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-    p = other - axis * formats::dot(other, axis);
-  }
-  return unit(p);
-}
 
 Vec3 local_of(const Volume& v, const Vec3& p) {
   const Vec3 d = p - v.origin;
@@ -69,8 +56,8 @@ Volume elliptic_round_cone(const Vec3& a, const Vec3& b, double ra, double rb, c
                            double depth_ratio, double cap_ratio) {
   Volume v;
   const double length = formats::norm(b - a);
-  const Vec3 z = unit(b - a);
-  const Vec3 x = perpendicular(z, across);
+  const Vec3 z = unit_or(b - a, {0, 0, 1});
+  const Vec3 x = perpendicular(z, across, std::fabs(z.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0});
   const Vec3 y = formats::cross(z, x);
   v.origin = a;
   v.row[0] = x;
