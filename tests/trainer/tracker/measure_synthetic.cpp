@@ -2,8 +2,8 @@
 //   measure_synthetic figures [STEP]  calibration against MSR Action3D (s01-s04, s07, s08):
 //                                     the default body, then the girths fitted, per subject
 //                                     and over all
-//   measure_synthetic sheet PATH      real frames beside the same skeletons rendered, and
-//                                     training frames, as one PNG
+//   measure_synthetic sheet PATH      real frames beside the same skeletons rendered (PATH),
+//                                     training frames (PATH.training.png)
 //   measure_synthetic speed [FRAMES]  rendering time per training frame, 1 and 2 threads
 // Not a test: it reads ../shared/data and its timings vary with the machine's load.
 #include <algorithm>
@@ -115,6 +115,14 @@ CalibrationOptions first_guess() {
   b.shoulder_radius = 55, b.elbow_radius = 42, b.wrist_radius = 30;
   b.thigh_radius = 80, b.knee_radius = 55, b.ankle_radius = 38, b.thigh_inset_mm = 0;
   o.sensor = SensorSettings{};
+  o.sensor.noise_model = NoiseModel::Khoshelham;
+  o.sensor.noise_scale = 1;
+  o.sensor.noise_smooth_share = 0.7;
+  o.sensor.noise_cell_px = 4;
+  o.sensor.jitter_px = 0.3;
+  o.sensor.jitter_cell_px = 4;
+  o.sensor.edge_dropout = 0.05;
+  o.sensor.shadows = true;
   o.sensor.bleed_px = 0;
   o.floor_cut_mm = 0;
   return o;
@@ -261,19 +269,25 @@ int sheet(const std::string& path) {
       pictures.push_back(frame_picture(syn, DepthCamera{}, po));
     }
   }
+  formats::write_png(path, picture_sheet(pictures, 6));
+  // Training frames whole, as the sensor frames them, depth and parts side by side.
   SyntheticRecipe recipe;
   recipe.frames = 12;
   recipe.poses.sampled = 3000;
   recipe.poses.performers = 2;
   recipe.body_count = 20;
+  PictureOptions whole;
+  whole.scale = 1;
+  std::vector<formats::RgbImage> training;
   for (const LabelledFrame& f : render_training_frames(recipe)) {
-    pictures.push_back(frame_picture(f, DepthCamera{}, po));
+    training.push_back(frame_picture(f, DepthCamera{}, whole));
   }
-  formats::write_png(path, picture_sheet(pictures, 6));
+  const std::string second = path + ".training.png";
+  formats::write_png(second, picture_sheet(training, 3));
   std::printf(
-      "wrote %s: rows 1-2 real | synthetic with the same skeleton, pairs; rows 3-4 "
-      "training frames\n",
-      path.c_str());
+      "wrote %s (real | synthetic with the same skeleton, in pairs) and %s (training "
+      "frames)\n",
+      path.c_str(), second.c_str());
   return 0;
 }
 

@@ -7,8 +7,11 @@
 
 #include <cmath>
 
+#include "datasets/datasets.h"
 #include "test_paths.h"
 #include "tracker/synthetic/calibration.h"
+#include "tracker/synthetic/training_frames.h"
+#include "training/user_motion.h"
 
 using namespace puppet;
 using namespace puppet::trainer::tracker;
@@ -60,4 +63,29 @@ TEST_CASE("the default body and sensor look like real depth of the same skeleton
   // The labels agree with the solids hit, even with the reference's own joint placement.
   CHECK(f.agreement.fraction() > 0.83);
   CHECK(f.agreement.adjoining_fraction() > 0.93);
+}
+
+TEST_CASE("recordings pose synthetic bodies: a dataset file and mocap through load_user_motion") {
+  SyntheticRecipe r;
+  const formats::Project no_project;  // the CMU and Bandai Namco names are recognised
+  r.poses.recordings.push_back(formats::import_dataset(
+      test::shared_data("kinect-skeleton/msr-action3d-full/a14_s01_e01_skeleton3D.txt")));
+  r.poses.recordings.push_back(trainer::load_user_motion(
+      test::shared_data("bvh/bandai-namco/dataset-1_kick_normal_001.bvh"), "", no_project));
+  r.poses.performers = 0;
+  r.poses.sampled = 0;
+  r.frames = 20;
+  r.body_count = 4;
+  SyntheticSummary summary;
+  const std::vector<LabelledFrame> frames = render_training_frames(r, {}, &summary);
+  // Thinned at 5 cm: far fewer poses than frames offered, all from the recordings.
+  CHECK(summary.poses.from_recordings == summary.poses.poses.size());
+  CHECK(summary.poses.poses.size() > 20);
+  CHECK(summary.poses.poses.size() < summary.poses.candidates);
+  REQUIRE(frames.size() == 20);
+  for (const LabelledFrame& f : frames) {
+    std::size_t pixels = 0;
+    for (std::uint16_t z : f.depth_mm) pixels += z != 0;
+    CHECK(pixels > 500);
+  }
 }

@@ -1,6 +1,6 @@
 // The solids of a posed body: a body shape laid around a Kinect v1 skeleton in camera space.
 // Limbs are tapered round cones along their bones, hands and feet flattened ones reaching
-// past their joints, the head an ellipsoid about the head joint, the torso two pieces of
+// past their joints, the head an ellipsoid below the head joint, the torso two pieces of
 // elliptic cross-section (pelvis to waist, waist to the shoulders' line) that follow the
 // shoulders' and the hips' own left-right lines, so a twist between them shows.
 //

@@ -39,7 +39,7 @@ struct SensorSettings {
   double noise_scale = 1;           // a factor on the model's sigma (0: no noise)
   double noise_smooth_share = 0.7;  // the share of the noise variance that is smooth ...
   int noise_cell_px = 4;            // ... over cells of this many pixels
-  double jitter_px = 0.3;           // standard deviation of the rays' shifts (0: none)
+  double jitter_px = 0.5;           // standard deviation of the rays' shifts (0: none)
   int jitter_cell_px = 4;           // the shifts' correlation length
   bool shadows = true;
   double baseline_mm = 75;

@@ -42,7 +42,7 @@ struct PlacementRanges {
 struct SensorRanges {
   SensorSettings base;      // what is not sampled
   Range noise_scale{0, 1};  // on Khoshelham's sigma
-  Range jitter_px{0, 0.35};
+  Range jitter_px{0, 0.5};
   Range bleed_px{0.6, 1.5};
   Range edge_dropout{0, 0.1};
   double shadows = 0.5;  // the share of frames with the projector's shadows
