@@ -300,9 +300,20 @@ int speed(std::size_t frames) {
     const PoseSet poses = collect_poses(recipe.poses, recipe.seed);
     const double pose_s = std::chrono::duration<double>(Clock::now() - t0).count();
     const auto t1 = Clock::now();
-    std::size_t pixels = 0;
+    std::size_t pixels = 0, cut = 0;
     const SyntheticSummary s = for_each_training_frame(recipe, [&](std::size_t, LabelledFrame&& f) {
       for (auto z : f.depth_mm) pixels += z != 0;
+      // Cut by the image's border: a person pixel on its first or last row or column.
+      bool edge = false;
+      for (int c = 0; c < f.width; ++c) {
+        edge = edge || f.depth_mm[static_cast<std::size_t>(c)] ||
+               f.depth_mm[static_cast<std::size_t>((f.height - 1) * f.width + c)];
+      }
+      for (int r = 0; r < f.height; ++r) {
+        edge = edge || f.depth_mm[static_cast<std::size_t>(r * f.width)] ||
+               f.depth_mm[static_cast<std::size_t>(r * f.width + f.width - 1)];
+      }
+      cut += edge;
     });
     const double all_s = std::chrono::duration<double>(Clock::now() - t1).count();
     std::printf(
@@ -313,6 +324,7 @@ int speed(std::size_t frames) {
         frames, all_s, 1000 * (all_s - pose_s) / frames, static_cast<double>(pixels) / frames,
         s.agreement.fraction());
     if (threads == 2) {
+      std::printf("frames cut by the image's border: %zu of %zu\n", cut, frames);
       std::printf("label agreement with adjoining parts %.4f\n", s.agreement.adjoining_fraction());
       print_agreement(s.agreement);
     }
