@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "tracker/synthetic/random_stream.h"
+#include "tracker/random_stream.h"
 #include "tracker/synthetic/ray_cast.h"
 #include "tracker/synthetic/volume.h"
 

@@ -41,12 +41,12 @@ int TrainingSet::feature(const TrainingSample& s, const std::int16_t u[2],
 }
 
 void add_frames(TrainingSet& set, const std::vector<LabelledFrame>& frames,
-                const DepthCamera& camera, const SamplingOptions& options, const Random& random) {
+                const DepthCamera& camera, const SamplingOptions& options, std::uint64_t seed) {
   set.far_mm = options.far_mm;
   const auto focal_q16 = static_cast<std::int32_t>(std::lround(camera.focal_px * 65536.0));
   for (const LabelledFrame& f : frames) {
     const auto image = static_cast<std::uint32_t>(set.images.size());
-    Random r = random.fork(image);
+    RandomStream r = RandomStream::stream(seed, image);
     // The frame's person pixels by part, then a random pick of each part's.
     std::array<std::vector<std::uint32_t>, kPartCount> by_part;
     for (std::size_t i = 0; i < f.depth_mm.size(); ++i) {

@@ -10,7 +10,7 @@
 #include "tracker/body_parts.h"
 #include "tracker/depth_camera.h"
 #include "tracker/labelled_frame.h"
-#include "tracker/random.h"
+#include "tracker/random_stream.h"
 
 namespace puppet::trainer::tracker {
 
@@ -56,9 +56,9 @@ struct TrainingSet {
   int feature(const TrainingSample& s, const std::int16_t u[2], const std::int16_t v[2]) const;
 };
 
-// Appends `frames` to the set, sampling each with its own stream forked from `random` by its
-// index in the set (so the sample does not depend on how frames were batched).
+// Appends `frames` to the set, sampling each with its own stream, RandomStream::stream(seed,
+// its index in the set), so the sample does not depend on how frames were batched.
 void add_frames(TrainingSet& set, const std::vector<LabelledFrame>& frames,
-                const DepthCamera& camera, const SamplingOptions& options, const Random& random);
+                const DepthCamera& camera, const SamplingOptions& options, std::uint64_t seed);
 
 }  // namespace puppet::trainer::tracker

@@ -53,7 +53,7 @@ std::int16_t clamp16(int v) {
   return static_cast<std::int16_t>(std::clamp(v, -32768, 32767));
 }
 
-Candidate draw_candidate(Random& r, const ForestOptions& o) {
+Candidate draw_candidate(RandomStream& r, const ForestOptions& o) {
   Candidate c;
   const int m = o.max_offset_mm;
   c.u[0] = static_cast<std::int16_t>(r.between(-m, m));
@@ -67,7 +67,7 @@ Candidate draw_candidate(Random& r, const ForestOptions& o) {
 
 // The best threshold for one probe pair over the pixels `subset`.
 SplitChoice score(const TrainingSet& set, const std::vector<std::uint32_t>& subset,
-                  const Candidate& c, int threshold_count, Random r, double parent_entropy,
+                  const Candidate& c, int threshold_count, RandomStream r, double parent_entropy,
                   const ForestOptions& o) {
   const std::size_t n = subset.size();
   std::vector<int> values(n);
@@ -120,7 +120,7 @@ SplitChoice score(const TrainingSet& set, const std::vector<std::uint32_t>& subs
 // The node's split: candidates drawn from the node's own stream, scored on a random subset
 // of its pixels; the best gain wins, the first candidate on a tie.
 SplitChoice find_split(const TrainingSet& set, const std::vector<std::uint32_t>& index,
-                       const WorkItem& item, Random r, const ForestOptions& o, int threads) {
+                       const WorkItem& item, RandomStream r, const ForestOptions& o, int threads) {
   const std::size_t n = item.end - item.begin;
   std::vector<std::uint32_t> subset(index.begin() + item.begin, index.begin() + item.end);
   if (n > static_cast<std::size_t>(o.subset)) {
@@ -135,10 +135,11 @@ SplitChoice find_split(const TrainingSet& set, const std::vector<std::uint32_t>&
   const double h = entropy(counts.data(), static_cast<double>(subset.size()));
   if (h <= 0) return {};
   std::vector<Candidate> candidates(static_cast<std::size_t>(o.candidates));
-  std::vector<Random> streams;
+  std::vector<RandomStream> streams;
+  const std::uint64_t candidate_seed = r.next();
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     candidates[k] = draw_candidate(r, o);
-    streams.push_back(r.fork(k));
+    streams.push_back(RandomStream::stream(candidate_seed, k));
   }
   std::vector<SplitChoice> scored(candidates.size());
   parallel_for(candidates.size(), threads, [&](std::size_t k) {
@@ -184,9 +185,9 @@ TreeD depth_first(const std::vector<GrowingNode>& grown, std::vector<LeafD>& lea
 
 TreeD grow_tree(const TrainingSet& set, const ForestOptions& o, int tree, int trees, int threads,
                 const ProgressFn& progress) {
-  const Random stream = Random(o.seed).fork(static_cast<std::uint64_t>(tree));
+  const auto tree_index = static_cast<std::uint64_t>(tree);
   // The tree's frames (a bag) and their pixels.
-  Random bagging = stream.fork(~std::uint64_t{0});
+  RandomStream bagging = RandomStream::stream(o.seed, tree_index, ~std::uint64_t{0});
   std::vector<char> in_bag(set.images.size(), 1);
   if (o.bag_share < 1) {
     for (auto& b : in_bag) b = bagging.unit() < o.bag_share ? 1 : 0;
@@ -207,7 +208,8 @@ TreeD grow_tree(const TrainingSet& set, const ForestOptions& o, int tree, int tr
       const bool may_split = w.depth < o.max_depth &&
                              w.end - w.begin >= static_cast<std::uint32_t>(o.min_samples_split);
       if (may_split)
-        choices[k] = find_split(set, index, w, stream.fork(w.node + 1), o, inner_threads);
+        choices[k] = find_split(set, index, w, RandomStream::stream(o.seed, tree_index, w.node), o,
+                                inner_threads);
     };
     if (level.size() >= static_cast<std::size_t>(threads) * 2) {
       parallel_for(level.size(), threads, [&](std::size_t k) { split_item(k, 1); });

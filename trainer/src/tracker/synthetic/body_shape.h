@@ -11,7 +11,7 @@
 #include <array>
 #include <cstdint>
 
-#include "tracker/synthetic/random_stream.h"
+#include "tracker/random_stream.h"
 
 namespace puppet::trainer::tracker::synthetic {
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "tracker/depth_camera.h"
-#include "tracker/synthetic/random_stream.h"
+#include "tracker/random_stream.h"
 #include "tracker/synthetic/ray_cast.h"
 
 namespace puppet::trainer::tracker::synthetic {

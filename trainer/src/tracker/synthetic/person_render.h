@@ -12,7 +12,7 @@
 #include "tracker/labelled_frame.h"
 #include "tracker/synthetic/body_shape.h"
 #include "tracker/synthetic/kinect_depth.h"
-#include "tracker/synthetic/random_stream.h"
+#include "tracker/random_stream.h"
 
 namespace puppet::trainer::tracker::synthetic {
 

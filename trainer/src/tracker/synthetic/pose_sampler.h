@@ -9,7 +9,7 @@
 #pragma once
 
 #include "tracker/body_parts.h"
-#include "tracker/synthetic/random_stream.h"
+#include "tracker/random_stream.h"
 
 namespace puppet::trainer::tracker::synthetic {
 

@@ -4,8 +4,13 @@
 #include <set>
 #include <stdexcept>
 
+#include "model/motion.h"
+#include "project/project.h"
+#include "tracker/forest/parallel.h"
 #include "tracker/forest/training_set.h"
 #include "tracker/forest/tree_builder.h"
+#include "tracker/synthetic/training_frames.h"
+#include "training/user_motion.h"
 
 namespace puppet::trainer::tracker {
 namespace {
@@ -51,7 +56,7 @@ constexpr std::size_t kCheckEvery = 97;  // one frame in so many is kept for the
 // The frames of `batch` and, when asked, their mirror images, into the set; every
 // kCheckEvery-th frame of the set also into `check`.
 void add_batch(TrainingSet& set, std::vector<LabelledFrame> batch, bool mirror,
-               const DepthCamera& camera, const SamplingOptions& sampling, const Random& random,
+               const DepthCamera& camera, const SamplingOptions& sampling, std::uint64_t seed,
                std::vector<LabelledFrame>& check) {
   if (mirror) {
     const std::size_t n = batch.size();
@@ -60,7 +65,35 @@ void add_batch(TrainingSet& set, std::vector<LabelledFrame> batch, bool mirror,
   for (std::size_t i = 0; i < batch.size(); ++i) {
     if ((set.images.size() + i) % kCheckEvery == 0) check.push_back(batch[i]);
   }
-  add_frames(set, batch, camera, sampling, random);
+  add_frames(set, batch, camera, sampling, seed);
+}
+
+// The recipe's [synthetic] table as the renderer's recipe.
+synthetic::SyntheticRecipe synthetic_recipe(const formats::TrackerRecipe& r,
+                                            const DepthCamera& camera) {
+  synthetic::SyntheticRecipe s;
+  s.frames = r.synthetic.frames;
+  s.seed = RandomStream::stream(r.seed, 2).next();
+  s.threads = worker_threads(r.threads);
+  s.camera = camera;
+  if (!r.synthetic.performers) s.poses.performers = 0;
+  if (!r.synthetic.sampled_poses) s.poses.sampled = 0;
+  const formats::Project no_project;  // mocap: the CMU and Bandai Namco joint names are known
+  for (const formats::ProjectPath& m : r.synthetic.motions) {
+    const formats::ClipRef ref = formats::parse_clip_ref(m.resolved);
+    s.poses.recordings.push_back(load_user_motion(ref.file, ref.clip, no_project));
+  }
+  s.bodies.height_mm = {r.synthetic.height_mm.min, r.synthetic.height_mm.max};
+  s.placement.distance_mm = {r.synthetic.distance_mm.min, r.synthetic.distance_mm.max};
+  if (!r.synthetic.noise) {
+    // Every frame as clean as the calibration found MSR Action3D's depth.
+    s.sensor.noise_scale = {0, 0};
+    s.sensor.jitter_px = {0, 0};
+    s.sensor.edge_dropout = {0, 0};
+    s.sensor.shadows = 0;
+    s.sensor.holes_per_frame = {0, 0};
+  }
+  return s;
 }
 
 PredictOptions predict_options(const TrackerContents& c) {
@@ -81,8 +114,8 @@ TrackerFit fit_tracker(const formats::TrackerRecipe& recipe, const ProgressFn& p
   SamplingOptions sampling;
   sampling.pixels_per_part = recipe.sampling.pixels_per_part;
   sampling.pixels_per_frame = recipe.sampling.pixels_per_frame;
-  const Random root(recipe.seed);
-  const Random sample_stream = root.fork(1);
+  // Each user of randomness its own stream of the recipe's seed.
+  const std::uint64_t sample_seed = RandomStream::stream(recipe.seed, 1).next();
   TrainingSet set;
   std::vector<LabelledFrame> check;
   const auto t0 = std::chrono::steady_clock::now();
@@ -111,12 +144,30 @@ TrackerFit fit_tracker(const formats::TrackerRecipe& recipe, const ProgressFn& p
       report(progress, "tracker data: real depth", i, pairs.size());
       std::vector<LabelledFrame> frames = read_msr_frames(pairs[i], camera, options);
       rep.real_frames += frames.size();
-      add_batch(set, std::move(frames), recipe.real.mirror, camera, sampling, sample_stream, check);
+      add_batch(set, std::move(frames), recipe.real.mirror, camera, sampling, sample_seed, check);
     }
     rep.real_sequences = pairs.size();
   }
   if (recipe.synthetic.present) {
-    throw std::invalid_argument("[synthetic]: synthetic training data is not in this build yet");
+    const synthetic::SyntheticRecipe s = synthetic_recipe(recipe, camera);
+    // Frames are rendered in batches and sampled as they come, so the renders are never all
+    // in memory; a batch's mirror images go in beside it.
+    constexpr std::size_t kBatch = 256;
+    std::vector<LabelledFrame> batch;
+    const auto flush = [&] {
+      rep.synthetic_frames += batch.size();
+      add_batch(set, std::move(batch), recipe.synthetic.mirror, camera, sampling, sample_seed,
+                check);
+      batch.clear();
+    };
+    synthetic::for_each_training_frame(
+        s,
+        [&](std::size_t, LabelledFrame&& f) {
+          batch.push_back(std::move(f));
+          if (batch.size() == kBatch) flush();
+        },
+        progress);
+    flush();
   }
   rep.samples = set.samples.size();
   rep.seconds_data = since(t0);

@@ -1,4 +1,5 @@
-// The synthetic data's randomness: xoshiro256** (Blackman and Vigna, 2018) seeded through
+// The tracker's training randomness (synthetic bodies, poses and noise; the forest's pixel
+// samples and candidate splits): xoshiro256** (Blackman and Vigna, 2018) seeded through
 // SplitMix64, with the few distributions the renderer needs written out here, because
 // std::*_distribution gives different numbers on different standard libraries and the same
 // recipe and seed must give the same bodies, poses and noise on every machine.
@@ -14,7 +15,7 @@
 
 #include <cstdint>
 
-namespace puppet::trainer::tracker::synthetic {
+namespace puppet::trainer::tracker {
 
 class RandomStream {
  public:
@@ -48,6 +49,10 @@ class RandomStream {
   // Uniform in [0, n), n > 0 (multiply-shift: bias below 2^-32 for the counts used here).
   std::uint32_t below(std::uint32_t n) {
     return static_cast<std::uint32_t>(((next() >> 32) * std::uint64_t{n}) >> 32);
+  }
+  // Uniform in [lo, hi] for integers (lo <= hi).
+  int between(int lo, int hi) {
+    return lo + static_cast<int>(below(static_cast<std::uint32_t>(hi - lo + 1)));
   }
   bool chance(double p) { return unit() < p; }
   // Mean 0, standard deviation 1: twelve 16-bit uniforms (three draws) minus 6.
@@ -84,4 +89,4 @@ class RandomStream {
   std::uint64_t state_[4];
 };
 
-}  // namespace puppet::trainer::tracker::synthetic
+}  // namespace puppet::trainer::tracker
