@@ -26,3 +26,5 @@ puppet_add_test(test_classify_evaluation SOURCES test_classify_evaluation.cpp cl
 puppet_add_test(test_classify_realdata SOURCES test_classify_realdata.cpp classify_realdata.cpp LIBS puppet_trainer REALDATA)
 add_executable(bench_classifier bench_classifier.cpp classify_realdata.cpp)
 target_link_libraries(bench_classifier PRIVATE puppet_trainer puppet_test_main puppet_desktop_options)
+# The tracker's double path against the runtime on a hand-made forest (forest_predict.h).
+puppet_add_test(test_tracker_predict SOURCES test_tracker_predict.cpp LIBS puppet_trainer puppet_tracker_file)

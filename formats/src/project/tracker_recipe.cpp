@@ -165,7 +165,7 @@ class RecipeReader : TomlSchema {
     check_keys(s, {"sample_pixels", "vote_capacity", "mean_shift_iterations", "bandwidth_mm",
                    "background_frames", "background_margin_mm", "floor_margin_mm",
                    "min_person_pixels", "join_depth_mm", "lost_frames", "tracked_confidence",
-                   "inferred_confidence", "smoothing", "bone_tolerance"});
+                   "inferred_confidence", "smoothing", "bone_tolerance", "legs_by_chain"});
     t.sample_pixels = integer(s, "sample_pixels", 1, 16384, t.sample_pixels);
     t.vote_capacity = integer(s, "vote_capacity", 16, 4096, t.vote_capacity);
     t.mean_shift_iterations = integer(s, "mean_shift_iterations", 1, 32, t.mean_shift_iterations);
@@ -186,6 +186,7 @@ class RecipeReader : TomlSchema {
     }
     t.smoothing = number(s, "smoothing", 0.01, 1, t.smoothing);
     t.bone_tolerance = number(s, "bone_tolerance", 0.01, 1, t.bone_tolerance);
+    t.legs_by_chain = opt_bool(s, "legs_by_chain").value_or(t.legs_by_chain);
   }
 };
 

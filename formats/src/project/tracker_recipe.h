@@ -95,6 +95,9 @@ struct TrackerRecipe {
     double inferred_confidence = 0.15;
     double smoothing = 0.7;        // the weight of a new measurement
     double bone_tolerance = 0.35;  // relative
+    // Knees, ankles and feet placed from both legs' votes, the sides by the hips
+    // (kJointSidesByChain, docs/runtime/tracker.md "Votes and mean shift").
+    bool legs_by_chain = true;
   } runtime;
 };
 

@@ -109,7 +109,8 @@ typedef struct puppet_tracker_trace {
   const uint32_t* sample_pixel; /* sampled_pixels working-pixel indices (row * 320 + col) */
   const uint8_t* sample_part;   /* sampled_pixels body-part labels (the trees' vote) */
   /* Per joint, before the skeleton step: mean shift's mode (mm, camera space) and the share
-   * of its joint's vote weight within the bandwidth of it (q15). */
+   * of its joint's vote weight within the bandwidth of it (q15; a knee, ankle or foot placed
+   * from both legs' votes: of half the two joints' weight, at most 1). */
   int32_t vote_joint_mm[PUPPET_USER_JOINTS][3];
   uint16_t vote_confidence_q15[PUPPET_USER_JOINTS];
   uint8_t person_found; /* 1: a person was chosen this frame */

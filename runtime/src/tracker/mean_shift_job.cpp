@@ -13,35 +13,83 @@ struct Ball {
   int64_t x = 0, y = 0, z = 0;
 };
 
-struct Joint {
-  const Vote* votes;
-  uint32_t count;
+// The votes one search reads: a joint's list, or a pair's two lists read one after the other
+// (no copy); for a pair's second mode only the votes farther than `apart` from `away`.
+struct Pool {
+  const Vote* list[2];
+  uint32_t count[2];
   int32_t radius;
+  bool excluding;
+  Vec3Mm away;
+  int32_t apart;  // 2 * radius
 };
 
-Ball gather(const Joint& j, const Vec3Mm& at) {
-  Ball b;
-  const int32_t r = j.radius, r2 = j.radius * j.radius;
-  for (uint32_t i = 0; i < j.count; ++i) {
-    const Vote& v = j.votes[i];
+// Farther than `apart` from `away` (a vote a pair's second search may read). Outside the
+// cube surely; inside it every |d| <= 2000, so the squares fit int32.
+bool outside(const Pool& p, const Vote& v) {
+  const int32_t dx = v.x - p.away.x, dy = v.y - p.away.y, dz = v.z - p.away.z, a = p.apart;
+  if (dx > a || dx < -a || dy > a || dy < -a || dz > a || dz < -a) return true;
+  return dx * dx + dy * dy + dz * dz > a * a;
+}
+
+void add(Ball& b, const Vote& v) {
+  b.weight += v.weight;
+  b.x += int64_t{v.weight} * v.x;
+  b.y += int64_t{v.weight} * v.y;
+  b.z += int64_t{v.weight} * v.z;
+}
+
+template <bool kExcluding>
+void gather_list(const Pool& p, const Vote* votes, uint32_t count, const Vec3Mm& at, Ball& b) {
+  const int32_t r = p.radius, r2 = p.radius * p.radius;
+  for (uint32_t i = 0; i < count; ++i) {
+    const Vote& v = votes[i];
     const int32_t dx = v.x - at.x, dy = v.y - at.y, dz = v.z - at.z;
     // Each |d| <= 1000 once inside the cube, so the squares fit int32.
     if (dx > r || dx < -r || dy > r || dy < -r || dz > r || dz < -r) continue;
     if (dx * dx + dy * dy + dz * dz > r2) continue;
-    b.weight += v.weight;
-    b.x += int64_t{v.weight} * v.x;
-    b.y += int64_t{v.weight} * v.y;
-    b.z += int64_t{v.weight} * v.z;
+    if (kExcluding && !outside(p, v)) continue;
+    add(b, v);
+  }
+}
+
+Ball gather(const Pool& p, const Vec3Mm& at) {
+  Ball b;
+  for (uint32_t l = 0; l < 2; ++l) {
+    if (p.excluding) {
+      gather_list<true>(p, p.list[l], p.count[l], at, b);
+    } else {
+      gather_list<false>(p, p.list[l], p.count[l], at, b);
+    }
   }
   return b;
 }
 
-// The weighted mean of a ball's votes (weight > 0); the weight of at most 4096 votes of
-// at most 255 * 3906 each stays below 2^32.
+// num / den for a den that may reach 2^33 (a pair's two full lists): both halved until den
+// fits the runtime's 32-bit divisor. A single list's weight stays below 2^32 (4096 votes of
+// at most 255 * 3906), so it divides unchanged.
+uint32_t narrowed(uint64_t den, int* shift) {
+  *shift = 0;
+  while (den >> 32) den >>= 1, ++*shift;
+  return static_cast<uint32_t>(den);
+}
+
+// The weighted mean of a ball's votes (weight > 0).
 Vec3Mm mean_of(const Ball& b) {
-  const uint32_t w = static_cast<uint32_t>(b.weight);
-  return {divide_signed_rounded(b.x, w), divide_signed_rounded(b.y, w),
-          divide_signed_rounded(b.z, w)};
+  int k = 0;
+  const uint32_t w = narrowed(b.weight, &k);
+  return {divide_signed_rounded(shift_right_floor(b.x, k), w),
+          divide_signed_rounded(shift_right_floor(b.y, k), w),
+          divide_signed_rounded(shift_right_floor(b.z, k), w)};
+}
+
+// part / whole in q15, times `scale` (1, or 2 for a pair's mode: its share of one of the two
+// joints' weight), at most 1.
+uint16_t share_q15(uint64_t part, uint64_t whole, uint32_t scale) {
+  int k = 0;
+  const uint32_t w = narrowed(whole, &k);
+  const uint32_t q = divide_rounded((part >> k) * (uint64_t{scale} << 15), w);
+  return static_cast<uint16_t>(q > 32768 ? 32768 : q);
 }
 
 bool same(const Vec3Mm& a, const Vec3Mm& b) {
@@ -60,50 +108,128 @@ bool near_any(const Vec3Mm* points, uint32_t n, const Vec3Mm& p, int32_t distanc
 }
 
 struct Mode {
-  Vec3Mm at;
-  uint64_t weight;  // inside its ball
+  Vec3Mm at = {0, 0, 0};
+  uint64_t weight = 0;  // inside its ball; 0: no votes
+  uint64_t total = 0;   // of the votes searched
 };
 
-Mode climb(const Joint& j, Vec3Mm at, uint32_t iterations) {
-  Ball b = gather(j, at);
+Mode climb(const Pool& p, Vec3Mm at, uint32_t iterations) {
+  Ball b = gather(p, at);
   for (uint32_t step = 0; step < iterations && b.weight > 0; ++step) {
     const Vec3Mm next = mean_of(b);
     if (same(next, at)) break;
     at = next;
-    b = gather(j, at);
+    b = gather(p, at);
   }
-  return {at, b.weight};
+  return {at, b.weight, 0};
 }
 
-JointMode find_mode(const Joint& j, uint32_t iterations, const Vec3Mm* hint) {
-  JointMode out;
-  if (j.count == 0) return out;
+constexpr uint32_t kMaxHints = 2;
+
+// The densest mode of the pool: seeds the votes' weighted mean, the heaviest vote (the first
+// on a tie) and the hints; the most weight in its ball wins, the earlier seed on a tie.
+Mode find_mode(const Pool& p, uint32_t iterations, const Vec3Mm* const* hints, uint32_t hinted) {
   Ball all;
-  const Vote* heaviest = &j.votes[0];
-  for (uint32_t i = 0; i < j.count; ++i) {
-    const Vote& v = j.votes[i];
-    all.weight += v.weight;
-    all.x += int64_t{v.weight} * v.x;
-    all.y += int64_t{v.weight} * v.y;
-    all.z += int64_t{v.weight} * v.z;
-    if (v.weight > heaviest->weight) heaviest = &v;
+  const Vote* heaviest = nullptr;
+  for (uint32_t l = 0; l < 2; ++l) {
+    for (uint32_t i = 0; i < p.count[l]; ++i) {
+      const Vote& v = p.list[l][i];
+      if (p.excluding && !outside(p, v)) continue;
+      add(all, v);
+      if (!heaviest || v.weight > heaviest->weight) heaviest = &v;
+    }
   }
-  const Vec3Mm seeds[3] = {
-      mean_of(all), {heaviest->x, heaviest->y, heaviest->z}, hint ? *hint : Vec3Mm{0, 0, 0}};
-  Mode best = {seeds[0], 0};
-  Vec3Mm found[3];
+  if (!heaviest) return Mode{};
+  Vec3Mm seeds[2 + kMaxHints] = {mean_of(all), {heaviest->x, heaviest->y, heaviest->z}};
+  uint32_t n = 2;
+  for (uint32_t h = 0; h < hinted; ++h) seeds[n++] = *hints[h];
+  Mode best;
+  Vec3Mm found[2 + kMaxHints];
   uint32_t climbed = 0;
-  for (uint32_t s = 0; s < (hint ? 3u : 2u); ++s) {
+  for (uint32_t s = 0; s < n; ++s) {
     // A seed within an eighth of the bandwidth of a mode already found would climb to it.
-    if (near_any(found, climbed, seeds[s], j.radius >> 3)) continue;
-    const Mode m = climb(j, seeds[s], iterations);
+    if (near_any(found, climbed, seeds[s], p.radius >> 3)) continue;
+    const Mode m = climb(p, seeds[s], iterations);
     found[climbed++] = m.at;
     if (s == 0 || m.weight > best.weight) best = m;
   }
-  out.position = best.at;
-  out.confidence_q15 =
-      static_cast<uint16_t>(divide_rounded(best.weight << 15, static_cast<uint32_t>(all.weight)));
+  best.total = all.weight;
+  return best;
+}
+
+JointMode single(const MeanShiftJob& j, uint32_t joint) {
+  const uint32_t count = j.lists[joint].count < j.capacity ? j.lists[joint].count : j.capacity;
+  const Pool p = {{j.votes.data + joint * j.capacity, nullptr},
+                  {count, 0},
+                  j.joints[joint].bandwidth_mm,
+                  false,
+                  {0, 0, 0},
+                  0};
+  const uint32_t hinted = (j.hinted >> joint) & 1u;
+  const Vec3Mm* hint = hinted ? &j.hints[joint] : nullptr;
+  const Mode m = find_mode(p, j.iterations, &hint, hinted);
+  JointMode out;
+  if (m.total == 0) return out;
+  out.position = m.at;
+  out.confidence_q15 = share_q15(m.weight, m.total, 1);
   return out;
+}
+
+int64_t distance_squared(const Vec3Mm& a, const Vec3Mm& b) {
+  const int64_t dx = int64_t{a.x} - b.x, dy = int64_t{a.y} - b.y, dz = int64_t{a.z} - b.z;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+// Joint `a` (flagged kJointSidesByChain) and its mirror `b` from both lists, after their
+// parents are placed: the densest mode, the densest of the votes farther than twice the
+// bandwidth from it, and the two given to the sides by the parents.
+void paired(const MeanShiftJob& j, uint32_t a, uint32_t b) {
+  const uint32_t ca = j.lists[a].count < j.capacity ? j.lists[a].count : j.capacity;
+  const uint32_t cb = j.lists[b].count < j.capacity ? j.lists[b].count : j.capacity;
+  const int32_t radius = j.joints[a].bandwidth_mm;
+  Pool p = {{j.votes.data + a * j.capacity, j.votes.data + b * j.capacity},
+            {ca, cb},
+            radius,
+            false,
+            {0, 0, 0},
+            2 * radius};
+  const Vec3Mm* hints[kMaxHints];
+  uint32_t hinted = 0;
+  if ((j.hinted >> a) & 1u) hints[hinted++] = &j.hints[a];
+  if ((j.hinted >> b) & 1u) hints[hinted++] = &j.hints[b];
+  const Mode first = find_mode(p, j.iterations, hints, hinted);
+  JointMode m[2];
+  if (first.total == 0) {
+    j.modes[a] = j.modes[b] = JointMode{};
+    return;
+  }
+  m[0] = {first.at, share_q15(first.weight, first.total, 2)};
+  p.excluding = true;
+  p.away = first.at;
+  const Mode second = find_mode(p, j.iterations, hints, hinted);
+  if (second.total > 0) m[1] = {second.at, share_q15(second.weight, first.total, 2)};
+  // The chain: the assignment nearer the two parents as placed this frame. A parent without
+  // votes decides nothing (the first mode is then a's, and the skeleton step's last-frame
+  // test still puts the chains right).
+  // Both parents exist: a flagged joint's parent is off the midline (the file's check).
+  const int32_t parent_a = j.joints[a].parent, parent_b = j.joints[b].parent;
+  const JointMode& pa = j.modes[static_cast<size_t>(parent_a)];
+  const JointMode& pb = j.modes[static_cast<size_t>(parent_b)];
+  if (pa.confidence_q15 > 0 && pb.confidence_q15 > 0) {
+    int64_t keep = distance_squared(m[0].position, pa.position);
+    int64_t swap = distance_squared(m[0].position, pb.position);
+    if (m[1].confidence_q15 > 0) {
+      keep += distance_squared(m[1].position, pb.position);
+      swap += distance_squared(m[1].position, pa.position);
+    }
+    if (swap < keep) {
+      const JointMode t = m[0];
+      m[0] = m[1];
+      m[1] = t;
+    }
+  }
+  j.modes[a] = m[0];
+  j.modes[b] = m[1];
 }
 
 }  // namespace
@@ -126,11 +252,14 @@ bool MeanShiftJob::Validate() const {
 
 bool MeanShiftJob::Run() const {
   if (!Validate()) return false;
+  // The joints on their own first (every parent a pair needs among them or in an earlier
+  // pair: a paired joint's parent is placed before its pair, as parents precede children).
   for (uint32_t j = 0; j < kJointCount; ++j) {
-    const uint32_t count = lists[j].count < capacity ? lists[j].count : capacity;
-    const Joint joint = {votes.data + j * capacity, count, joints[j].bandwidth_mm};
-    const Vec3Mm* hint = (hinted >> j) & 1u ? &hints[j] : nullptr;
-    modes[j] = find_mode(joint, iterations, hint);
+    if (!(joints[j].flags & kJointSidesByChain)) modes[j] = single(*this, j);
+  }
+  for (uint32_t j = 0; j < kJointCount; ++j) {
+    const uint32_t m = static_cast<uint32_t>(joints[j].mirror);
+    if ((joints[j].flags & kJointSidesByChain) && j < m) paired(*this, j, m);
   }
   return true;
 }

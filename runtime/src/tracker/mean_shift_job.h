@@ -9,6 +9,17 @@
 // Confidence (q15, 32768 = 1): the share of the joint's vote weight inside the winning ball.
 // A joint whose votes agree scores near 1, one whose votes scatter over the body (an
 // occluded hand, a confused forest) near 0; it is what the tracking states are cut from.
+//
+// A pair of joints flagged kJointSidesByChain (the legs below the hips, tracker_format.h) is
+// placed together, after the joints on their own and in joint order (so its parents are
+// placed first): the densest mode of the two joints' votes read as one list (seeds: their
+// weighted mean, their heaviest vote, both joints' hints), then the densest mode of the votes
+// farther than twice the bandwidth from it (the same seeds, from those votes). Which mode is
+// which side the leaves do not decide: the assignment with the smaller sum of squared
+// distances of the modes to their parents as placed this frame wins (straight on a tie, or
+// when a parent has no votes). Each mode's confidence is its ball's weight over half the
+// pair's (a leg's share), at most 1; without a second mode (one leg seen) the other joint
+// has none (confidence 0).
 #pragma once
 
 #include <stdint.h>
@@ -29,7 +40,7 @@ struct MeanShiftJob {
   Span<const Vote> votes;  // kJointCount * capacity, joint-major
   uint32_t capacity = 0;
   Span<const VoteList> lists;            // kJointCount
-  const TrackerJoint* joints = nullptr;  // kJointCount: the bandwidths
+  const TrackerJoint* joints = nullptr;  // kJointCount, validated: bandwidths, pairs, parents
   uint16_t iterations = 0;               // >= 1
   Span<const Vec3Mm> hints;              // kJointCount, or empty: no third seed
   uint32_t hinted = 0;                   // bit j: hints[j] is a seed for joint j

@@ -18,7 +18,7 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
 // "PUPPETTK".
 constexpr uint8_t kMagic[8] = {'P', 'U', 'P', 'P', 'E', 'T', 'T', 'K'};
 constexpr uint16_t kFormatMajor = 1;
-constexpr uint16_t kFormatMinor = 0;
+constexpr uint16_t kFormatMinor = 1;  // 1.1: joint flags (a 1.0 file has none)
 
 constexpr uint32_t kMaxFileBytes = 1u << 24;  // 16 MiB (the goal is 8 MB)
 constexpr uint16_t kMaxSections = 16;
@@ -76,6 +76,15 @@ struct TrackerSettings {
 static_assert(sizeof(TrackerSettings) == 64, "tracker settings layout");
 
 // kSectionJoints: one record per Kinect v1 joint, in joint order, 16 bytes.
+//
+// kJointSidesByChain: the joint and its mirror are placed together from both joints' votes
+// (the densest mode of the two lists, then the densest of the votes farther than twice the
+// bandwidth from it), and which of the two modes is which side is decided by their parents
+// (mean_shift_job.h). Set on both joints of a pair or on neither; not on a midline joint nor
+// on one whose parent is midline (its parent would not tell the sides); the two bandwidths
+// equal. Two legs look alike to the forest, which often puts a pixel of one on the other,
+// while the offset it votes to the nearest knee is right.
+constexpr uint16_t kJointSidesByChain = 1u << 0;
 struct TrackerJoint {
   int16_t parent;         // the Kinect v1 tree: -1 for HipCenter, else the parent joint
   int16_t mirror;         // the left/right counterpart (a midline joint: itself)
@@ -83,7 +92,8 @@ struct TrackerJoint {
   uint16_t bone_min_mm;   // the bone from the parent is plausible within [min, max]
   uint16_t bone_max_mm;   // (HipCenter: both 0)
   uint16_t max_step_mm;   // a move longer than this in one frame is an outlier
-  uint32_t reserved;      // 0
+  uint16_t flags;         // kJoint* bits; the others 0
+  uint16_t reserved;      // 0
 };
 static_assert(sizeof(TrackerJoint) == 16, "tracker joint layout");
 

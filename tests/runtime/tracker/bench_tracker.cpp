@@ -57,8 +57,9 @@ int main(int argc, char** argv) {
     puppet_tracker_trace_get(t, &trace);
     samples += trace.sampled_pixels;
   }
-  std::printf("frames with the person: %d (after %d learning), samples per frame: %u, workspace "
-              "%zu bytes\n",
-              frames, c.settings.background_frames, samples / frames, bytes);
+  std::printf(
+      "frames with the person: %d (after %d learning), samples per frame: %u, workspace "
+      "%zu bytes\n",
+      frames, c.settings.background_frames, samples / frames, bytes);
   return 0;
 }

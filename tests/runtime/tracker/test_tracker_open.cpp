@@ -23,6 +23,17 @@ puppet_tracker_info info_of(const ModelBytes& bytes, puppet_status* status = nul
   return info;
 }
 
+// The message refusing the hand-built tracker with `damage` done to it, which must be a
+// section's content.
+std::string content_refusal(void (*damage)(TrackerContents&)) {
+  TrackerContents contents = hand_tracker();
+  damage(contents);
+  puppet_status status;
+  const puppet_tracker_info info = info_of(bytes_of(contents), &status);
+  CHECK(status == PUPPET_ERROR_SECTION_CONTENT);
+  return info.message;
+}
+
 }  // namespace
 
 TEST_CASE("the hand-built tracker opens and its summary says what it holds") {
@@ -33,9 +44,9 @@ TEST_CASE("the hand-built tracker opens and its summary says what it holds") {
   REQUIRE(status == PUPPET_OK);
   CHECK(std::string(info.message) == "ok");
   CHECK(info.format_major == 1);
-  CHECK(info.format_minor == 0);
+  CHECK(info.format_minor == 1);
   CHECK(info.runtime_major == 1);
-  CHECK(info.runtime_minor == 0);
+  CHECK(info.runtime_minor == 1);
   CHECK(info.file_bytes == bytes.size());
   CHECK(info.trees == 1);
   CHECK(info.parts == 21);
@@ -66,18 +77,37 @@ TEST_CASE("with the default settings the workspace stays within 1 MB") {
 TEST_CASE("a tracker of another format version is refused, naming both versions") {
   ModelBytes bytes = bytes_of(hand_tracker());
   bytes[8] = 2;
+  bytes[10] = 0;
   puppet_status status;
   puppet_tracker_info info = info_of(bytes, &status);
   CHECK(status == PUPPET_ERROR_VERSION);
   CHECK(std::string(info.message) ==
-        "the tracker is format 2.0; this runtime reads format 1.0 to 1.0");
+        "the tracker is format 2.0; this runtime reads format 1.0 to 1.1");
   CHECK(info.format_major == 2);
   bytes[8] = 1;
-  bytes[10] = 1;
+  bytes[10] = 2;
   info = info_of(bytes, &status);
   CHECK(status == PUPPET_ERROR_VERSION);
   CHECK(std::string(info.message) ==
-        "the tracker is format 1.1; this runtime reads format 1.0 to 1.0");
+        "the tracker is format 1.2; this runtime reads format 1.0 to 1.1");
+}
+
+TEST_CASE("a format 1.0 tracker opens, without joint flags") {
+  // The header's version is outside the checksum: the same bytes said to be 1.0.
+  TrackerContents c = hand_tracker();
+  for (rtk::TrackerJoint& j : c.joints) j.flags = 0;
+  ModelBytes bytes = bytes_of(c);
+  bytes[10] = 0;
+  puppet_status status;
+  puppet_tracker_info info = info_of(bytes, &status);
+  CHECK(status == PUPPET_OK);
+  CHECK(info.format_minor == 0);
+  bytes = bytes_of(hand_tracker());  // the legs flagged, as the defaults have them
+  bytes[10] = 0;
+  info = info_of(bytes, &status);
+  CHECK(status == PUPPET_ERROR_SECTION_CONTENT);
+  CHECK(std::string(info.message) ==
+        "section 2 (joints): joint 13: joint flags are format 1.1, the file says 1.0");
 }
 
 TEST_CASE("a puppet model is not a tracker, nor is a tracker a model") {
@@ -147,7 +177,9 @@ TEST_CASE("every kind of wrong record is refused with what and where") {
        "section 2 (joints): joint 13: bone bounds 600 to 550 mm are not 1 <= min <= max <= 2000 "
        "(HipCenter: 0 and 0)"},
       {"a step limit of 0", [](TrackerContents& c) { c.joints[2].max_step_mm = 0; },
-       "section 2 (joints): joint 2: max_step_mm 0 or a reserved field not 0"},
+       "section 2 (joints): joint 2: max_step_mm 0, an unknown flag or a reserved field not 0"},
+      {"an unknown joint flag", [](TrackerContents& c) { c.joints[3].flags = 2; },
+       "section 2 (joints): joint 3: max_step_mm 0, an unknown flag or a reserved field not 0"},
       {"no trees", [](TrackerContents& c) { c.trees.clear(); },
        "the tracker needs section 3 (trees) with 1 to 8 records"},
       {"a tree's nodes not where the last one's end",
@@ -187,14 +219,29 @@ TEST_CASE("every kind of wrong record is refused with what and where") {
        "section 7 (depth table): raw 2047 (no reading) must map to 0"},
   };
   for (const Case& c : cases) {
-    TrackerContents contents = hand_tracker();
-    c.damage(contents);
-    const ModelBytes bytes = bytes_of(contents);
-    puppet_status status;
-    const puppet_tracker_info info = info_of(bytes, &status);
     INFO(c.what);
-    CHECK(status == PUPPET_ERROR_SECTION_CONTENT);
-    CHECK(std::string(info.message) == c.message);
+    CHECK(content_refusal(c.damage) == c.message);
+  }
+}
+
+TEST_CASE("sides by chain only on a pair that can take it") {
+  struct Case {
+    const char* what;
+    void (*damage)(TrackerContents&);
+    int joint;
+  };
+  const Case cases[] = {
+      {"one leg only", [](TrackerContents& c) { c.joints[18].flags = 0; }, 14},
+      {"the hips (their parent is the midline)",
+       [](TrackerContents& c) { c.joints[12].flags = c.joints[16].flags = 1; }, 12},
+      {"the head (the midline)", [](TrackerContents& c) { c.joints[3].flags = 1; }, 3},
+      {"two bandwidths", [](TrackerContents& c) { c.joints[17].bandwidth_mm = 70; }, 13},
+  };
+  for (const Case& c : cases) {
+    INFO(c.what);
+    CHECK(content_refusal(c.damage) == "section 2 (joints): joint " + std::to_string(c.joint) +
+                                           ": sides by chain needs a mirror with the flag and "
+                                           "the same bandwidth, and a parent off the midline");
   }
 }
 

@@ -17,8 +17,6 @@ using namespace puppet;
 using namespace puppet::test::tracker;
 using rt::Vec3Mm;
 using rtk::JointMode;
-using rtk::SkeletonJob;
-using rtk::SkeletonState;
 
 namespace {
 
@@ -29,26 +27,6 @@ constexpr int kPose[20][3] = {
     {170, 360, 2000},  {230, 100, 2000},   {230, -150, 2000},  {270, -230, 2000},
     {-90, -60, 2000},  {-100, -480, 2000}, {-100, -880, 2000}, {-100, -940, 1900},
     {90, -60, 2000},   {100, -480, 2000},  {100, -880, 2000},  {100, -940, 1900}};
-
-struct Skeleton {
-  rtk::TrackerSettings settings = trainer::tracker::default_tracker_settings();
-  std::vector<rtk::TrackerJoint> joints = trainer::tracker::default_tracker_joints();
-  SkeletonState state{};
-  bool swapped = false;
-
-  puppet_user_frame step(const JointMode* modes) {
-    puppet_user_frame user;
-    SkeletonJob job;
-    job.settings = &settings;
-    job.joints = joints.data();
-    job.modes = {modes, 20};
-    job.state = &state;
-    job.user = &user;
-    job.swapped = &swapped;
-    REQUIRE(job.Run());
-    return user;
-  }
-};
 
 void pose_modes(JointMode* m, uint16_t confidence = 32768) {
   for (int j = 0; j < 20; ++j) {
@@ -66,34 +44,17 @@ double distance(const Vec3Mm& a, const Vec3Mm& b) {
                    double(a.z - b.z) * (a.z - b.z));
 }
 
-rtk::Vote vote(int x, int y, int z, std::uint32_t w) {
-  return {static_cast<int16_t>(x), static_cast<int16_t>(y), static_cast<int16_t>(z), 0, w};
-}
-
 }  // namespace
 
 TEST_CASE("mean shift takes the densest mode and the share of weight around it") {
-  const std::uint32_t capacity = 64;
-  std::vector<rtk::Vote> votes(20 * capacity);
-  rtk::VoteList lists[20] = {};
+  VoteLists v;
   // Joint 5: 30 votes of weight 10 around x = 0, 20 of weight 30 around x = 500.
-  for (int i = 0; i < 30; ++i) votes[5 * capacity + i] = vote(-15 + i, 0, 2000, 10);
-  for (int i = 0; i < 20; ++i) votes[5 * capacity + 30 + i] = vote(490 + i, 0, 2000, 30);
-  lists[5].count = 50;
-  std::vector<rtk::TrackerJoint> joints = trainer::tracker::default_tracker_joints();
-  for (auto& j : joints) j.bandwidth_mm = 100;
-  JointMode modes[20];
+  for (int i = 0; i < 30; ++i) v.add(5, 1, -15 + i, 0, 2000, 10);
+  for (int i = 0; i < 20; ++i) v.add(5, 1, 490 + i, 0, 2000, 30);
+  for (auto& j : v.joints) j.bandwidth_mm = 100;
   const Vec3Mm hints[20] = {};
-  rtk::MeanShiftJob job;
-  job.votes = {votes.data(), votes.size()};
-  job.capacity = capacity;
-  job.lists = {lists, 20};
-  job.joints = joints.data();
-  job.iterations = 8;
-  job.hints = {hints, 20};
-  job.hinted = 1u << 5;  // a seed at (0, 0, 0): far from both, it finds nothing
-  job.modes = {modes, 20};
-  REQUIRE(job.Run());
+  v.run(hints, 1u << 5);  // a seed at (0, 0, 0): far from both, it finds nothing
+  const JointMode* modes = v.modes;
   // The mean (x = 333) has no vote within 100 mm; the heaviest vote climbs to the heavy
   // cluster's mean, 499.5 rounded away from zero; it holds 600 of the 900.
   CHECK(modes[5].position.x == 500);
@@ -104,8 +65,7 @@ TEST_CASE("mean shift takes the densest mode and the share of weight around it")
   // Seeded at the light cluster, the heavy one still wins.
   Vec3Mm near_light[20] = {};
   near_light[5] = {0, 0, 2000};
-  job.hints = {near_light, 20};
-  REQUIRE(job.Run());
+  v.run(near_light, 1u << 5);
   CHECK(modes[5].position.x == 500);
 }
 

@@ -6,25 +6,6 @@
 namespace puppet::test::tracker {
 namespace {
 
-rtk::TreeNode split(int16_t u_col, int16_t u_row, int16_t v_col, int16_t v_row, int16_t threshold,
-                    std::uint32_t next) {
-  rtk::TreeNode n{};
-  n.u[0] = u_col;
-  n.u[1] = u_row;
-  n.v[0] = v_col;
-  n.v[1] = v_row;
-  n.threshold_mm = threshold;
-  n.next = next;
-  return n;
-}
-
-rtk::TreeNode leaf(std::uint32_t index) {
-  rtk::TreeNode n{};
-  n.flags = rtk::kNodeLeaf;
-  n.next = index;
-  return n;
-}
-
 // Builds one tree in preorder into `c`: complete random splits down to `complete` levels,
 // then a comb of splits that always go left (u = v, so the feature is 0 < threshold 1) down
 // to `depth` nodes on the path, their right children leaves that nothing reaches.
@@ -103,6 +84,25 @@ class ForestBuilder {
 };
 
 }  // namespace
+
+rtk::TreeNode split(int16_t u_col, int16_t u_row, int16_t v_col, int16_t v_row, int16_t threshold,
+                    std::uint32_t next) {
+  rtk::TreeNode n{};
+  n.u[0] = u_col;
+  n.u[1] = u_row;
+  n.v[0] = v_col;
+  n.v[1] = v_row;
+  n.threshold_mm = threshold;
+  n.next = next;
+  return n;
+}
+
+rtk::TreeNode leaf(std::uint32_t index) {
+  rtk::TreeNode n{};
+  n.flags = rtk::kNodeLeaf;
+  n.next = index;
+  return n;
+}
 
 ModelBytes bytes_of(const TrackerContents& contents) {
   const trainer::ModelBytes b = trainer::tracker::tracker_file_bytes(contents);

@@ -12,6 +12,8 @@
 #include "tracker/export/tracker_defaults.h"
 #include "tracker/export/tracker_file.h"
 #include "tracker/kinect_skeleton.h"
+#include "tracker/mean_shift_job.h"
+#include "tracker/skeleton_job.h"
 
 namespace puppet::test::tracker {
 
@@ -21,6 +23,12 @@ using trainer::tracker::TrackerContents;
 // The file's bytes on an 8-byte boundary, of exactly their size (a sanitizer sees any read
 // past the end).
 ModelBytes bytes_of(const TrackerContents& contents);
+
+// A split node (u, v in mm, the threshold, the right child's index in the tree) and a leaf
+// node (its leaf's index in the tree), as tracker_format.h lays them out.
+rtk::TreeNode split(int16_t u_col, int16_t u_row, int16_t v_col, int16_t v_row, int16_t threshold,
+                    std::uint32_t next);
+rtk::TreeNode leaf(std::uint32_t index);
 
 // The defaults (trainer::tracker::default_tracker_contents) with settings for small tests
 // (5 background frames, people from 100 pixels, 3 lost frames, bandwidth 200 mm for every
@@ -85,6 +93,32 @@ class TrackerRun {
   ModelBytes file_;
   ModelBytes workspace_;
   puppet_tracker* tracker_ = nullptr;
+};
+
+// The skeleton step alone over frames of modes made by hand, with the default settings and
+// joints.
+struct Skeleton {
+  rtk::TrackerSettings settings = trainer::tracker::default_tracker_settings();
+  std::vector<rtk::TrackerJoint> joints = trainer::tracker::default_tracker_joints();
+  rtk::SkeletonState state{};
+  bool swapped = false;
+
+  puppet_user_frame step(const rtk::JointMode* modes);  // requires the job to run
+};
+
+// Vote lists laid by hand and mean shift over them, with the default joints (bandwidth 65 mm
+// on the limbs; the knees, ankles and feet by the chain) unless a test changes them.
+struct VoteLists {
+  explicit VoteLists(std::uint32_t capacity = 64);
+  std::uint32_t capacity;
+  std::vector<rtk::Vote> votes;
+  rtk::VoteList lists[20] = {};
+  std::vector<rtk::TrackerJoint> joints = trainer::tracker::default_tracker_joints();
+  rtk::JointMode modes[20];
+
+  // `n` votes of weight w at (x, y, z) after joint j's last.
+  void add(int j, int n, int x, int y, int z, std::uint32_t w);
+  void run(const rt::Vec3Mm* hints = nullptr, std::uint32_t hinted = 0);  // requires it to run
 };
 
 // The mask value at (col, row) of the last step.

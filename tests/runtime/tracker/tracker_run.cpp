@@ -29,4 +29,40 @@ int mask_at(const puppet_tracker_trace& t, int col, int row) {
   return t.mask[row * kWidth + col];
 }
 
+puppet_user_frame Skeleton::step(const rtk::JointMode* modes) {
+  puppet_user_frame user;
+  rtk::SkeletonJob job;
+  job.settings = &settings;
+  job.joints = joints.data();
+  job.modes = {modes, 20};
+  job.state = &state;
+  job.user = &user;
+  job.swapped = &swapped;
+  REQUIRE(job.Run());
+  return user;
+}
+
+VoteLists::VoteLists(std::uint32_t c) : capacity(c), votes(20 * std::size_t{c}) {}
+
+void VoteLists::add(int j, int n, int x, int y, int z, std::uint32_t w) {
+  for (int i = 0; i < n; ++i) {
+    REQUIRE(lists[j].count < capacity);
+    votes[j * capacity + lists[j].count++] = {static_cast<int16_t>(x), static_cast<int16_t>(y),
+                                              static_cast<int16_t>(z), 0, w};
+  }
+}
+
+void VoteLists::run(const rt::Vec3Mm* hints, std::uint32_t hinted) {
+  rtk::MeanShiftJob job;
+  job.votes = {votes.data(), votes.size()};
+  job.capacity = capacity;
+  job.lists = {lists, 20};
+  job.joints = joints.data();
+  job.iterations = 8;
+  if (hints) job.hints = {hints, 20};
+  job.hinted = hinted;
+  job.modes = {modes, 20};
+  REQUIRE(job.Run());
+}
+
 }  // namespace puppet::test::tracker

@@ -10,6 +10,7 @@ target_sources(puppet_trainer PRIVATE
   src/tracker/forest/forest.cpp
   src/tracker/forest/leaf_votes.cpp
   src/tracker/forest/tree_builder.cpp
+  src/tracker/forest/joint_modes.cpp
   src/tracker/forest/forest_predict.cpp
   src/tracker/export/export_forest.cpp
   src/tracker/training/fit_tracker.cpp

@@ -48,7 +48,10 @@ void apply_runtime(rtk::TrackerSettings& s, std::vector<rtk::TrackerJoint>& join
   s.inferred_q15 = to_q15(r.inferred_confidence);
   s.smoothing_q15 = to_q15(r.smoothing);
   s.bone_tolerance_q15 = to_q15(r.bone_tolerance);
-  for (auto& j : joints) j.bandwidth_mm = static_cast<std::uint16_t>(std::lround(r.bandwidth_mm));
+  for (auto& j : joints) {
+    j.bandwidth_mm = static_cast<std::uint16_t>(std::lround(r.bandwidth_mm));
+    if (!r.legs_by_chain) j.flags &= static_cast<std::uint16_t>(~rtk::kJointSidesByChain);
+  }
 }
 
 }  // namespace

@@ -77,7 +77,18 @@ std::vector<rtk::TrackerJoint> default_tracker_joints() {
   std::vector<rtk::TrackerJoint> joints(rtk::kJointCount);
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const JointDefaults& d = kJoints[j];
-    joints[j] = {d.parent, d.mirror, d.bandwidth, d.bone_min, d.bone_max, d.max_step, 0};
+    // The legs below the hips by the chain: measured on MSR Action3D s09-s10 (trained on
+    // s01-s04, s07-s08) the knees came within 10 cm in 0.29 of frames by their own votes and
+    // 0.91 so; the arms keep their own (elbows 0.83 by their own votes, 0.73 by the chain).
+    const bool leg = j == 13 || j == 14 || j == 15 || j == 17 || j == 18 || j == 19;
+    joints[j] = {d.parent,
+                 d.mirror,
+                 d.bandwidth,
+                 d.bone_min,
+                 d.bone_max,
+                 d.max_step,
+                 static_cast<std::uint16_t>(leg ? rtk::kJointSidesByChain : 0),
+                 0};
   }
   return joints;
 }

@@ -18,7 +18,8 @@ rtk::TrackerSettings default_tracker_settings();
 
 // The 20 Kinect v1 joints: parents, left/right mirrors, a mean-shift bandwidth near Shotton
 // et al.'s 65 mm (wider on the trunk and head, whose votes spread more), bone bounds wide
-// enough for a child and a tall adult, and a step limit of 9 m/s at 30 frames per second.
+// enough for a child and a tall adult, a step limit of 9 m/s at 30 frames per second, and
+// the knees, ankles and feet placed by the chain (kJointSidesByChain).
 std::vector<rtk::TrackerJoint> default_tracker_joints();
 
 // The Kinect v1's nominal disparity-to-depth rule, z = 1 / (raw * -0.0030711016 +

@@ -1,44 +1,44 @@
-// The trainer's double-precision path through a forest: the person's pixels sampled on the
-// grid the runtime uses, every tree walked with the runtime's split rule, the leaves' votes
-// gathered per joint and their densest mode found by mean shift, in doubles. Evaluation
-// before export and the check of an export against the runtime both use it.
+// The trainer's double-precision path through a forest, the runtime's algorithm step by step
+// in doubles (docs/runtime/tracker.md, steps 4-6): the person's pixels sampled on the
+// runtime's grid (from the corner of their bounds, the same stride rule), every tree walked
+// with the runtime's split rule, the leaves' votes at the pixels' surface points weighted by
+// their area and thinned by the runtime's rule, and the joints placed by its mean shift and
+// its legs' chain (joint_modes.h). What differs is only rounding: the surface points, offsets,
+// weights and means are not rounded to whole millimetres or integers. Evaluation before
+// export and the check of an export against the runtime both use it.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
-#include "model/geometry.h"
 #include "tracker/depth_camera.h"
 #include "tracker/forest/forest.h"
+#include "tracker/forest/joint_modes.h"
 
 namespace puppet::trainer::tracker {
 
+// The runtime's settings that shape the path (the tracker file's, default_tracker_settings').
 struct PredictOptions {
   int sample_pixels = 2048;
-  std::uint16_t far_mm = 10000;
+  std::uint16_t far_mm = 10000;           // probe_far_mm
   std::array<double, 20> bandwidth_mm{};  // 0: 80 mm
-  int iterations = 8;
-  int seeds = 4;           // the weighted mean and the heaviest votes
-  bool pair_limbs = true;  // limb pairs by two modes of both sides' votes, sides by the chain
-};
-
-struct JointEstimate {
-  formats::Vec3 position_mm;
-  double confidence = 0;  // the share of the joint's vote weight near the mode
-  bool voted = false;
+  int iterations = 8;                     // mean_shift_iterations
+  int vote_capacity = 512;                // per joint; 0: every vote kept
+  bool legs_by_chain = true;              // the knees, ankles and feet by the chain
 };
 
 struct ForestPrediction {
   std::array<JointEstimate, 20> joints{};
-  int stride = 1;
+  int stride = 0;                           // 0: nobody (no person pixel)
   std::vector<std::uint32_t> sample_pixel;  // working-pixel indices
   std::vector<std::uint8_t> sample_part;
 };
 
-// The sampling grid's stride for a person of `person_pixels`: the smallest step whose grid
-// holds at most `sample_pixels` of them (counted on `mask`, one byte per pixel, non-zero for
-// the person).
+// The sampling grid's stride for a person of mask (one byte per pixel, non-zero for the
+// person): from floor(sqrt(pixels / sample_pixels)) (at least 1) up, the smallest step whose
+// grid from the corner of the person's bounds holds at most `sample_pixels` of them; 0 for
+// an empty mask.
 int sampling_stride(const std::vector<std::uint8_t>& mask, int width, int height,
                     int sample_pixels);
 
