@@ -111,13 +111,15 @@ nlohmann::json score_json(const tk::SequenceScore& s) {
           {"within_10cm", s.share()},
           {"swap_frames", s.swap_frames},
           {"swap_share", s.frames ? static_cast<double>(s.swap_frames) / s.frames : 0},
+          {"sides_kept_frames", s.sides_kept_frames},
           {"joints", joints}};
 }
 
 void print_score(const tk::SequenceScore& s) {
   std::printf(
-      "%-16s %6zu frames  within 10 cm %.3f  swaps in %zu frames (%.2f %%)%s\n", s.name.c_str(),
-      s.frames, s.share(), s.swap_frames, s.frames ? 100.0 * s.swap_frames / s.frames : 0.0,
+      "%-16s %6zu frames  within 10 cm %.3f  swaps in %zu frames (%.2f %%)  sides kept in %zu%s\n",
+      s.name.c_str(), s.frames, s.share(), s.swap_frames,
+      s.frames ? 100.0 * s.swap_frames / s.frames : 0.0, s.sides_kept_frames,
       s.frames_without_user ? ("  no user in " + std::to_string(s.frames_without_user)).c_str()
                             : "");
 }

@@ -56,6 +56,7 @@ void JointScore::add(const JointScore& o) {
 
 void SequenceScore::add(const SequenceScore& o) {
   frames += o.frames, frames_without_user += o.frames_without_user, swap_frames += o.swap_frames;
+  sides_kept_frames += o.sides_kept_frames;
   for (std::size_t j = 0; j < 20; ++j) joints[j].add(o.joints[j]);
 }
 
@@ -111,6 +112,9 @@ SequenceScore evaluate_sequence(const std::vector<std::uint8_t>& file,
                                      [](const Vec3& p) { return p == Vec3{}; });
     if (missing) continue;  // an upstream defect: no reference to score against
     ++score.frames;
+    puppet_tracker_trace trace{};
+    puppet_tracker_trace_get(t, &trace);
+    if (trace.swapped) ++score.sides_kept_frames;
     if (!out.user_present) ++score.frames_without_user;
     std::array<Vec3, 20> refs{};
     for (std::size_t j = 0; j < 20; ++j) refs[j] = ref.position_mm[j];
@@ -131,8 +135,6 @@ SequenceScore evaluate_sequence(const std::vector<std::uint8_t>& file,
     if (pictures && keep > 0 && frames > 0 &&
         (f * static_cast<std::size_t>(keep)) / frames !=
             ((f + 1) * static_cast<std::size_t>(keep)) / frames) {
-      puppet_tracker_trace trace{};
-      puppet_tracker_trace_get(t, &trace);
       EvalPicture pic;
       pic.name = pair.stem + "#" + std::to_string(f);
       pic.depth_mm.assign(trace.depth_mm,
