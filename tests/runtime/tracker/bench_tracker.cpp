@@ -1,65 +1,151 @@
 // The tracker's cost per frame, for callgrind (prints figures; not a test):
 //
-//   valgrind --tool=callgrind --toggle-collect=puppet_tracker_step build/tests/bench_tracker
+//   valgrind --tool=callgrind --toggle-collect=counted_step build/tests/bench_tracker [CASE]
 //
-// counts the instructions of puppet_tracker_step alone over the frames it runs; divide by
-// the frame count it prints. The forest: 3 trees of depth 20 (random splits to depth 12,
-// then splits every sample follows to the 20th node, so each sample walks 20 nodes per tree),
-// 5 votes per leaf, probes within 500 mm; the default settings (2048 samples, 512 votes per
-// joint). The frame: a room (floor, wall) and a person of 64 x 128 pixels at 2 m, so the
-// sampling grid of stride 2 meets exactly 2048 of their pixels; the first 30 frames learn
-// the background and are run before the counted ones with the collection off, unless
-// `--learning` is given.
+// counts the instructions of the counted frames' puppet_tracker_step calls alone (the
+// frames that learn the background go through puppet_tracker_step directly, outside the
+// collection); divide by the frame count it prints. The cases:
+//
+//   (none)                   the worst case: a forest of 3 trees in which every sample walks
+//                            20 nodes (random splits to depth 12, then splits every sample
+//                            follows), 5 votes per leaf, probes within 500 mm; the default
+//                            settings (2048 samples, 512 votes per joint); a room (floor,
+//                            wall) learned over its background frames, then 20 frames with a
+//                            person of 64 x 128 pixels at 2 m (the grid of stride 2 meets
+//                            exactly 2048 of their pixels)
+//   --file TRACKER           the same room and person with a trained tracker file
+//   --file TRACKER --msr MAT 20 frames of an MSR Action3D depth map (5 mm per count,
+//                            PUPPET_DEPTH_BACKGROUND_REMOVED), from frame 10 or --from N
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <vector>
 
+#include "core/files.h"
+#include "depth/depth_maps.h"
+#include "tracker/open_tracker.h"
 #include "tracker_fixtures.h"
 
 using namespace puppet;
 using namespace puppet::test::tracker;
+using puppet::test::ModelBytes;
+
+// What callgrind counts (--toggle-collect=counted_step): not inlined, so it has a name.
+extern "C" __attribute__((noinline)) puppet_status counted_step(puppet_tracker* t,
+                                                                const puppet_depth_image* image,
+                                                                puppet_user_frame* user) {
+  return puppet_tracker_step(t, image, user);
+}
+
+namespace {
+
+constexpr int kFrames = 20;
+
+struct Args {
+  std::string file, msr;
+  int from = 10;
+};
+
+bool parse(int argc, char** argv, Args* a) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    if (i + 1 >= argc) return false;
+    if (k == "--file") {
+      a->file = argv[++i];
+    } else if (k == "--msr") {
+      a->msr = argv[++i];
+    } else if (k == "--from") {
+      a->from = std::stoi(argv[++i]);
+    } else {
+      return false;
+    }
+  }
+  return a->msr.empty() || !a->file.empty();
+}
+
+ModelBytes tracker_bytes(const Args& a) {
+  if (a.file.empty()) return bytes_of(random_forest(3, 20, 5, 500, 2024));
+  const std::string s = formats::read_file(a.file);
+  return ModelBytes(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
+}
+
+// The frames to count, in millimetres, and their flags.
+std::vector<Scene> counted_frames(const Args& a, std::uint16_t* flags) {
+  std::vector<Scene> frames;
+  if (a.msr.empty()) {
+    *flags = 0;
+    for (int i = 0; i < kFrames; ++i) {
+      Scene s = room();
+      s.box(128 + (i & 1), 56, 191 + (i & 1), 183, 2000);
+      frames.push_back(s);
+    }
+    return frames;
+  }
+  *flags = PUPPET_DEPTH_BACKGROUND_REMOVED;
+  const formats::DepthSequence d = formats::read_msr_depth_mat(a.msr);
+  const std::size_t n = std::size_t{d.width} * d.height;
+  for (int f = a.from; f < a.from + kFrames && static_cast<std::size_t>(f) < d.frame_count(); ++f) {
+    Scene s;
+    s.width = static_cast<int>(d.width);
+    s.height = static_cast<int>(d.height);
+    s.mm.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double z = d.values[static_cast<std::size_t>(f) * n + i] * 5.0;
+      s.mm[i] = static_cast<std::uint16_t>(z > 65535 ? 65535 : z + 0.5);
+    }
+    frames.push_back(s);
+  }
+  return frames;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  const bool learning = argc > 1 && std::strcmp(argv[1], "--learning") == 0;
-  const int frames = 20;
-  const TrackerContents c = random_forest(3, 20, 5, 500, 2024);
-  const puppet::test::ModelBytes file = bytes_of(c);
-  std::size_t bytes = 0;
-  if (puppet_tracker_workspace_size(file.data(), file.size(), &bytes) != PUPPET_OK) return 1;
-  puppet::test::ModelBytes workspace(bytes);
-  puppet_tracker* t = nullptr;
-  if (puppet_tracker_init(workspace.data(), bytes, file.data(), file.size(), &t) != PUPPET_OK) {
+  Args a;
+  if (!parse(argc, argv, &a)) {
+    std::fprintf(stderr, "usage: bench_tracker [--file TRACKER [--msr DEPTH.mat [--from N]]]\n");
+    return 2;
+  }
+  const ModelBytes file = tracker_bytes(a);
+  puppet_tracker_info info{};
+  if (puppet_tracker_check(file.data(), file.size(), &info) != PUPPET_OK) {
+    std::fprintf(stderr, "the tracker is refused: %s\n", info.message);
     return 1;
   }
-  const Scene empty = room();
+  ModelBytes workspace(info.workspace_bytes);
+  puppet_tracker* t = nullptr;
+  if (puppet_tracker_init(workspace.data(), workspace.size(), file.data(), file.size(), &t) !=
+      PUPPET_OK) {
+    return 1;
+  }
+  std::uint16_t flags = 0;
+  const std::vector<Scene> frames = counted_frames(a, &flags);
   puppet_user_frame user;
-  if (learning) {
-    for (int i = 0; i < c.settings.background_frames; ++i) {
+  int learning = 0;
+  if (!(flags & PUPPET_DEPTH_BACKGROUND_REMOVED)) {
+    rtk::TrackerView view;
+    rtk::Problem problem;
+    if (!rtk::open_tracker(file.data(), file.size(), &view, &problem)) return 1;
+    const Scene empty = room();
+    for (; learning < view.settings->background_frames; ++learning) {
       const puppet_depth_image image = empty.image();
       puppet_tracker_step(t, &image, &user);
     }
-    std::printf("learning frames: %d\n", c.settings.background_frames);
-    return 0;
   }
-  // Not counted: puppet_tracker_reset is outside --toggle-collect, and the learning frames
-  // run through a second tracker's steps would be; so learn with the same tracker first and
-  // subtract nothing: callgrind's total over the run minus a --learning run.
-  for (int i = 0; i < c.settings.background_frames; ++i) {
-    const puppet_depth_image image = empty.image();
-    puppet_tracker_step(t, &image, &user);
-  }
-  std::uint32_t samples = 0;
-  for (int i = 0; i < frames; ++i) {
-    Scene s = room();
-    s.box(128 + (i & 1), 56, 191 + (i & 1), 183, 2000);
-    const puppet_depth_image image = s.image();
-    if (puppet_tracker_step(t, &image, &user) != PUPPET_OK) return 1;
+  std::uint64_t samples = 0, present = 0;
+  for (const Scene& s : frames) {
+    const puppet_depth_image image = s.image(flags);
+    if (counted_step(t, &image, &user) != PUPPET_OK) return 1;
     puppet_tracker_trace trace;
     puppet_tracker_trace_get(t, &trace);
     samples += trace.sampled_pixels;
+    present += user.user_present;
   }
   std::printf(
-      "frames with the person: %d (after %d learning), samples per frame: %u, workspace "
-      "%zu bytes\n",
-      frames, c.settings.background_frames, samples / frames, bytes);
+      "counted frames: %zu (after %d learning), with the user: %llu, samples per frame: "
+      "%llu, workspace %u bytes\n",
+      frames.size(), learning, static_cast<unsigned long long>(present),
+      static_cast<unsigned long long>(frames.empty() ? 0 : samples / frames.size()),
+      info.workspace_bytes);
   return 0;
 }
