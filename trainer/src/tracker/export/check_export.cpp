@@ -57,8 +57,15 @@ ExportCheck check_export(const TrackerContents& contents, const ForestD& forest,
     }
     puppet_tracker_trace trace{};
     puppet_tracker_trace_get(t, &trace);
-    const ForestPrediction d =
-        predict_forest(forest, f.depth_mm, f.width, f.height, camera, predict);
+    // The double path takes over where the runtime's integer steps (the working image, the
+    // foreground, the person) leave off: on the person the runtime chose.
+    const std::size_t pixels = PUPPET_TRACKER_WIDTH * PUPPET_TRACKER_HEIGHT;
+    std::vector<std::uint16_t> person(pixels, 0);
+    for (std::size_t i = 0; i < pixels; ++i) {
+      if (trace.mask[i] == 2) person[i] = trace.depth_mm[i];
+    }
+    const ForestPrediction d = predict_forest(forest, person, PUPPET_TRACKER_WIDTH,
+                                              PUPPET_TRACKER_HEIGHT, camera, predict);
     ++c.frames;
     const std::size_t n = std::max<std::size_t>(trace.sampled_pixels, d.sample_pixel.size());
     c.samples += n;

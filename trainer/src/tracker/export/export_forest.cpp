@@ -123,7 +123,7 @@ TrackerContents export_forest(const ForestD& forest, const formats::TrackerRecip
       rtk::TreeLeaf r{};
       r.first_vote = static_cast<std::uint32_t>(c.votes.size());
       r.part = static_cast<std::uint8_t>(l.top_part());
-      r.part_q8 = to_q8(l.parts[r.part]);
+      r.part_q8 = static_cast<std::uint8_t>(l.top_part_q8());
       for (const JointVoteD& v : l.votes) {
         // Ties at the floor: the first ones in file order stay, up to the count kept.
         if (v.weight < floor_weight || (floor_weight > 0 && c.votes.size() >= kept)) {

@@ -1,12 +1,18 @@
 #include "tracker/forest/forest.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace puppet::trainer::tracker {
 
 int LeafD::top_part() const {
   return static_cast<int>(std::max_element(parts.begin(), parts.end()) - parts.begin());
+}
+
+int LeafD::top_part_q8() const {
+  const double share = parts[static_cast<std::size_t>(top_part())];
+  return static_cast<int>(std::clamp<long>(std::lround(share * 255), 1, 255));
 }
 
 int TreeD::depth() const {

@@ -32,6 +32,8 @@ struct LeafD {
   std::uint32_t pixels = 0;                // training pixels that reached it
   std::vector<JointVoteD> votes;           // at most one per joint, in joint order
   int top_part() const;
+  // The top part's share as the tracker file stores it: 1..255, 1/255 each.
+  int top_part_q8() const;
 };
 
 struct TreeD {

@@ -119,7 +119,8 @@ ForestPrediction predict_forest(const ForestD& forest, const std::vector<std::ui
     for (const TreeD& tree : forest.trees) {
       const LeafD& leaf = walk(tree, depth_mm, width, height, c, r, scale, o.far_mm);
       const int top = leaf.top_part();
-      parts[static_cast<std::size_t>(top)] += leaf.parts[static_cast<std::size_t>(top)];
+      // The runtime sums the shares as the file stores them (1/255), ties to the lower part.
+      parts[static_cast<std::size_t>(top)] += leaf.top_part_q8();
       reached.push_back(&leaf);
     }
     // The runtime casts a sample's votes tree by tree after all its walks.
