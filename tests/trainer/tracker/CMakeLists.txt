@@ -8,3 +8,5 @@ puppet_add_test(test_synthetic_realdata SOURCES test_synthetic_realdata.cpp LIBS
 # The calibration figures (and the bounds the realdata test holds them to) printed in full.
 add_executable(measure_synthetic measure_synthetic.cpp)
 target_link_libraries(measure_synthetic PRIVATE puppet_trainer puppet_test_main puppet_desktop_options)
+# The whole tracker pipeline on synthetic data: train, export, check, the runtime on a room.
+puppet_add_test(test_tracker_pipeline SOURCES test_tracker_pipeline.cpp LIBS puppet_trainer puppet_tracker_file)

@@ -10,9 +10,8 @@
 
 namespace puppet::trainer::tracker {
 
-bool ExportCheck::passed() const {
-  const ExportCheckOptions o;
-  return sample_mismatches == 0 &&
+bool ExportCheck::passed(const ExportCheckOptions& o) const {
+  return sample_mismatches == 0 && mean_mode_difference_mm <= o.mean_difference_mm &&
          static_cast<double>(modes_apart) <= o.modes_apart_share * static_cast<double>(joints);
 }
 

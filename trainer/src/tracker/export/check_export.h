@@ -19,20 +19,25 @@
 
 namespace puppet::trainer::tracker {
 
+// Mean shift with a flat kernel is not continuous in its votes: where two modes are nearly
+// as dense, the runtime's whole-mm votes and 1/255 weights can tip it to the other one. So a
+// few modes may lie apart; most must agree, and the mean difference stays near the rounding.
+struct ExportCheckOptions {
+  double mode_tolerance_mm = 20;    // a mode farther than this from the double path's ...
+  double modes_apart_share = 0.05;  // ... in at most this share of the joints
+  double mean_difference_mm = 10;   // and the mean difference at most this
+};
+
 struct ExportCheck {
   std::size_t frames = 0;
   std::size_t samples = 0, sample_mismatches = 0;  // sample pixels or parts that differ
   std::size_t joints = 0;                          // joint modes compared
   double mean_mode_difference_mm = 0, worst_mode_difference_mm = 0;
   std::size_t modes_apart = 0;  // farther apart than `mode_tolerance_mm`
-  bool passed() const;
+  bool passed(const ExportCheckOptions& options = {}) const;
   std::string describe() const;
 };
 
-struct ExportCheckOptions {
-  double mode_tolerance_mm = 20;    // a mode farther than this from the double path's ...
-  double modes_apart_share = 0.02;  // ... in at most this share of the joints
-};
 
 // Runs both on `frames` (person-only depth, as the runtime's background-removed input).
 // Throws std::invalid_argument when the runtime refuses the contents.

@@ -51,7 +51,9 @@ DepthCamera camera_of(const formats::TrackerRecipe& r) {
   return c;
 }
 
-constexpr std::size_t kCheckEvery = 97;  // one frame in so many is kept for the export check
+// The frames kept for the export check: the first few (a small recipe still checks enough)
+// and then one in so many.
+constexpr std::size_t kCheckFirst = 16, kCheckEvery = 97;
 
 // The frames of `batch` and, when asked, their mirror images, into the set; every
 // kCheckEvery-th frame of the set also into `check`.
@@ -63,7 +65,8 @@ void add_batch(TrainingSet& set, std::vector<LabelledFrame> batch, bool mirror,
     for (std::size_t i = 0; i < n; ++i) batch.push_back(mirrored(batch[i], camera.center_x));
   }
   for (std::size_t i = 0; i < batch.size(); ++i) {
-    if ((set.images.size() + i) % kCheckEvery == 0) check.push_back(batch[i]);
+    const std::size_t index = set.images.size() + i;
+    if (index < kCheckFirst || index % kCheckEvery == 0) check.push_back(batch[i]);
   }
   add_frames(set, batch, camera, sampling, seed);
 }
