@@ -10,3 +10,5 @@ add_executable(measure_synthetic measure_synthetic.cpp)
 target_link_libraries(measure_synthetic PRIVATE puppet_trainer puppet_test_main puppet_desktop_options)
 # The whole tracker pipeline on synthetic data: train, export, check, the runtime on a room.
 puppet_add_test(test_tracker_pipeline SOURCES test_tracker_pipeline.cpp LIBS puppet_trainer puppet_tracker_file)
+# A small tracker from real depth, scored on people it never saw (tracker eval's figures).
+puppet_add_test(test_tracker_realdata SOURCES test_tracker_realdata.cpp LIBS puppet_trainer puppet_tracker_file REALDATA)
