@@ -169,7 +169,8 @@ class RecipeReader : TomlSchema {
     t.sample_pixels = integer(s, "sample_pixels", 1, 16384, t.sample_pixels);
     t.vote_capacity = integer(s, "vote_capacity", 16, 4096, t.vote_capacity);
     t.mean_shift_iterations = integer(s, "mean_shift_iterations", 1, 32, t.mean_shift_iterations);
-    t.bandwidth_mm = number(s, "bandwidth_mm", 10, 1000, t.bandwidth_mm);
+    t.bandwidth_mm =
+        number(s, "bandwidth_mm", 10, 1000, t.bandwidth_mm);  // absent: 0, the defaults
     t.background_frames = integer(s, "background_frames", 1, 600, t.background_frames);
     t.background_margin_mm = integer(s, "background_margin_mm", 1, 2000, t.background_margin_mm);
     t.floor_margin_mm = integer(s, "floor_margin_mm", 0, 500, t.floor_margin_mm);

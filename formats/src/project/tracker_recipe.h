@@ -84,17 +84,20 @@ struct TrackerRecipe {
     int sample_pixels = 2048;
     int vote_capacity = 512;
     int mean_shift_iterations = 8;
-    double bandwidth_mm = 80;  // per joint kernel radius at run time
+    // Mean shift's kernel radius at run time, every joint; 0: each joint's own default
+    // (80 mm for the trunk and head, 65 mm for the limbs).
+    double bandwidth_mm = 0;
+    // The runtime's defaults (trainer/src/tracker/export/tracker_defaults.cpp says why each).
     int background_frames = 30;
-    int background_margin_mm = 80;
-    int floor_margin_mm = 40;
-    int min_person_pixels = 600;
-    int join_depth_mm = 60;
+    int background_margin_mm = 120;
+    int floor_margin_mm = 80;
+    int min_person_pixels = 1500;
+    int join_depth_mm = 100;
     int lost_frames = 15;
-    double tracked_confidence = 0.35;
+    double tracked_confidence = 0.40;
     double inferred_confidence = 0.15;
-    double smoothing = 0.7;        // the weight of a new measurement
-    double bone_tolerance = 0.35;  // relative
+    double smoothing = 0.5;        // the weight of a new measurement for a still joint
+    double bone_tolerance = 0.25;  // relative
     // Knees, ankles and feet placed from both legs' votes, the sides by the hips
     // (kJointSidesByChain, docs/runtime/tracker.md "Votes and mean shift").
     bool legs_by_chain = true;

@@ -49,7 +49,8 @@ void apply_runtime(rtk::TrackerSettings& s, std::vector<rtk::TrackerJoint>& join
   s.smoothing_q15 = to_q15(r.smoothing);
   s.bone_tolerance_q15 = to_q15(r.bone_tolerance);
   for (auto& j : joints) {
-    j.bandwidth_mm = static_cast<std::uint16_t>(std::lround(r.bandwidth_mm));
+    if (r.bandwidth_mm > 0)
+      j.bandwidth_mm = static_cast<std::uint16_t>(std::lround(r.bandwidth_mm));
     if (!r.legs_by_chain) j.flags &= static_cast<std::uint16_t>(~rtk::kJointSidesByChain);
   }
 }
