@@ -17,6 +17,9 @@ struct ForestOptions {
   int max_offset_mm = 900;     // probe offsets are drawn within +-this
   double zero_v_share = 0.35;  // share of candidates comparing a probe with the pixel itself
   double bag_share = 1.0;      // share of the training frames each tree sees
+  // At most this many leaves per tree (0: no limit). When a level would pass it, only the
+  // splits that gain the most (entropy gain times the pixels split) are made.
+  std::size_t max_leaves = 0;
   std::uint64_t seed = 1;
   int threads = 0;  // 0: every core
 

@@ -197,6 +197,7 @@ TreeD grow_tree(const TrainingSet& set, const ForestOptions& o, int tree, int tr
     if (in_bag[set.samples[s].image]) index.push_back(s);
   }
   std::vector<GrowingNode> grown(1);
+  std::size_t finished_leaves = 0;  // leaves no later level will split
   std::vector<WorkItem> level{{0, 0, static_cast<std::uint32_t>(index.size()), 1}};
   const std::string stage =
       "tracker forest: tree " + std::to_string(tree + 1) + "/" + std::to_string(trees);
@@ -229,15 +230,40 @@ TreeD grow_tree(const TrainingSet& set, const ForestOptions& o, int tree, int tr
           });
       left_size[k] = static_cast<std::uint32_t>(mid - (index.begin() + w.begin));
     });
+    // The splits worth making; past the leaf budget, the ones that gain the most.
+    std::vector<std::size_t> splits;
+    for (std::size_t k = 0; k < level.size(); ++k) {
+      const WorkItem& w = level[k];
+      const std::uint32_t n_left = left_size[k], n_right = w.end - w.begin - n_left;
+      if (choices[k].found && n_left >= static_cast<std::uint32_t>(o.min_samples_leaf) &&
+          n_right >= static_cast<std::uint32_t>(o.min_samples_leaf)) {
+        splits.push_back(k);
+      }
+    }
+    if (o.max_leaves > 0) {
+      // Every node of this level is a leaf until it splits; each split adds one leaf.
+      const std::size_t leaves_now = finished_leaves + level.size();
+      const std::size_t room = o.max_leaves > leaves_now ? o.max_leaves - leaves_now : 0;
+      if (splits.size() > room) {
+        std::stable_sort(splits.begin(), splits.end(), [&](std::size_t a, std::size_t b) {
+          return choices[a].gain * (level[a].end - level[a].begin) >
+                 choices[b].gain * (level[b].end - level[b].begin);
+        });
+        splits.resize(room);
+        std::sort(splits.begin(), splits.end());
+      }
+    }
+    std::vector<char> splitting(level.size(), 0);
+    for (std::size_t k : splits) splitting[k] = 1;
     std::vector<WorkItem> next;
     for (std::size_t k = 0; k < level.size(); ++k) {
       const WorkItem& w = level[k];
       GrowingNode& g = grown[w.node];
       g.begin = w.begin, g.end = w.end;
-      const std::uint32_t n_left = left_size[k], n_right = w.end - w.begin - n_left;
-      if (!choices[k].found || n_left < static_cast<std::uint32_t>(o.min_samples_leaf) ||
-          n_right < static_cast<std::uint32_t>(o.min_samples_leaf)) {
+      const std::uint32_t n_left = left_size[k];
+      if (!splitting[k]) {
         g.leaf = true;
+        ++finished_leaves;
         continue;
       }
       g.leaf = false;

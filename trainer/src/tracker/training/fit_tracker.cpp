@@ -1,5 +1,6 @@
 #include "tracker/training/fit_tracker.h"
 
+#include <algorithm>
 #include <chrono>
 #include <set>
 #include <stdexcept>
@@ -31,6 +32,11 @@ ForestOptions forest_options(const formats::TrackerRecipe& r) {
   o.max_offset_mm = r.forest.max_offset_mm;
   o.zero_v_share = r.forest.zero_v_share;
   o.bag_share = r.forest.bag_share;
+  // The budget shared by the trees: a leaf costs its node and half of its parent split's
+  // (16 bytes each), its own record (8) and about half its votes' worth (8 each).
+  const double per_leaf = 16 * 2 + 8 + 8 * std::max(1, r.votes.max_per_leaf / 2);
+  const double room = static_cast<double>(r.budget_bytes) - 16 * 1024;
+  o.max_leaves = static_cast<std::size_t>(std::max(1.0, room / per_leaf / r.forest.trees));
   o.seed = r.seed;
   o.threads = r.threads;
   for (std::size_t j = 0; j < 20; ++j) {
