@@ -43,6 +43,11 @@ int run_fit(const FitArgs& a) {
   formats::check_writable(a.output);
   const tk::TrackerFit fit = tk::fit_tracker(recipe, terminal_progress());
   end_progress();
+  if (!fit.report.check.passed()) {
+    throw std::runtime_error("the runtime does not run the exported tracker as the trainer's "
+                             "double path does, so no file was written: " +
+                             fit.report.check.describe());
+  }
   tk::write_tracker_file(a.output, fit.contents);
   const tk::TrackerFitReport& r = fit.report;
   if (a.json) {
@@ -108,7 +113,13 @@ nlohmann::json score_json(const tk::SequenceScore& s) {
                               {"mean_error_mm", q.mean_error_mm()},
                               {"within_10cm_all_frames", q.share_all()}};
   }
+  nlohmann::json pairs = nlohmann::json::object();
+  for (std::size_t k = 0; k < tk::left_right_pairs().size(); ++k) {
+    std::string name = kJointNames[tk::left_right_pairs()[k][0]];
+    pairs[name.substr(0, name.size() - 4)] = s.pair_swaps[k];
+  }
   return {{"frames", s.frames},
+          {"swaps_by_pair", pairs},
           {"frames_without_user", s.frames_without_user},
           {"within_10cm", s.share()},
           {"swap_frames", s.swap_frames},
@@ -177,6 +188,13 @@ int run_eval(const EvalArgs& a) {
     std::printf("%-15s %9zu %12.3f %14.0f %16.3f\n", kJointNames[j], q.scored, q.share(),
                 q.mean_error_mm(), q.share_all());
   }
+  std::printf("\nframes with a side swapped, by pair (where the reference is confident of both):");
+  for (std::size_t k = 0; k < tk::left_right_pairs().size(); ++k) {
+    std::string name = kJointNames[tk::left_right_pairs()[k][0]];
+    name = name.substr(0, name.size() - 4);  // "ShoulderLeft" -> "Shoulder"
+    std::printf(" %s %zu", name.c_str(), total.pair_swaps[k]);
+  }
+  std::printf("\n");
   return 0;
 }
 

@@ -81,7 +81,7 @@ struct TrackerRecipe {
 
   // [runtime]: what goes into the file's settings for the runtime.
   struct Runtime {
-    int sample_pixels = 2048;
+    int sample_pixels = 1024;
     int vote_capacity = 512;
     int mean_shift_iterations = 8;
     // Mean shift's kernel radius at run time, every joint; 0: each joint's own default

@@ -56,6 +56,7 @@ void JointScore::add(const JointScore& o) {
 
 void SequenceScore::add(const SequenceScore& o) {
   frames += o.frames, frames_without_user += o.frames_without_user, swap_frames += o.swap_frames;
+  for (std::size_t p = 0; p < pair_swaps.size(); ++p) pair_swaps[p] += o.pair_swaps[p];
   sides_kept_frames += o.sides_kept_frames;
   for (std::size_t j = 0; j < 20; ++j) joints[j].add(o.joints[j]);
 }
@@ -124,9 +125,19 @@ SequenceScore evaluate_sequence(const std::vector<std::uint8_t>& file,
       if (d < options.within_mm) ++s.within;
       s.error_sum_mm += std::min(d, 5000.0);
     }
+    // Sides are judged where the reference is confident of both joints of a pair.
     bool any_swap = false;
-    for (const auto& p : left_right_pairs())
-      any_swap = any_swap || (out.user_present && swapped(refs, out, p[0], p[1]));
+    for (std::size_t k = 0; k < left_right_pairs().size(); ++k) {
+      const auto l = static_cast<std::size_t>(left_right_pairs()[k][0]);
+      const auto r = static_cast<std::size_t>(left_right_pairs()[k][1]);
+      const bool confident = ref.state[l] == formats::TrackingState::Tracked &&
+                             ref.state[r] == formats::TrackingState::Tracked;
+      if (out.user_present && confident &&
+          swapped(refs, out, static_cast<int>(l), static_cast<int>(r))) {
+        any_swap = true;
+        ++score.pair_swaps[k];
+      }
+    }
     if (any_swap) ++score.swap_frames;
     if (pictures && keep > 0 && frames > 0 &&
         (f * static_cast<std::size_t>(keep)) / frames !=

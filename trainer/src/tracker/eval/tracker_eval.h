@@ -30,9 +30,10 @@ struct JointScore {
 struct SequenceScore {
   std::string name;
   std::size_t frames = 0;
-  std::size_t frames_without_user = 0;  // the tracker said nobody was there
-  std::size_t swap_frames = 0;          // frames with a left/right pair swapped
-  std::size_t sides_kept_frames = 0;    // frames the skeleton step swapped chains back
+  std::size_t frames_without_user = 0;      // the tracker said nobody was there
+  std::size_t swap_frames = 0;              // frames with a left/right pair swapped
+  std::array<std::size_t, 8> pair_swaps{};  // per left_right_pairs() entry
+  std::size_t sides_kept_frames = 0;        // frames the skeleton step swapped chains back
   std::array<JointScore, 20> joints{};
   void add(const SequenceScore& o);
   // Over every joint: the share of confident reference joints within the distance.

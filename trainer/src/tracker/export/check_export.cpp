@@ -22,12 +22,37 @@ std::string ExportCheck::describe() const {
                 "difference %.2f mm, worst %.1f mm, %zu farther apart than the tolerance",
                 frames, samples, sample_mismatches, joints, mean_mode_difference_mm,
                 worst_mode_difference_mm, modes_apart);
-  return text;
+  std::string out = text;
+  if (modes_apart) {
+    out += " (by joint:";
+    for (std::size_t j = 0; j < apart_by_joint.size(); ++j) {
+      if (apart_by_joint[j])
+        out += " " + std::to_string(j) + ":" + std::to_string(apart_by_joint[j]);
+    }
+    out += ")";
+  }
+  return out;
+}
+
+PredictOptions predict_options_of(const TrackerContents& c) {
+  PredictOptions p;
+  p.sample_pixels = c.settings.sample_pixels;
+  p.far_mm = c.settings.probe_far_mm;
+  p.iterations = c.settings.mean_shift_iterations;
+  p.vote_capacity = c.settings.vote_capacity;
+  p.legs_by_chain = true;
+  for (std::size_t j = 0; j < 20; ++j) {
+    p.bandwidth_mm[j] = c.joints[j].bandwidth_mm;
+    const bool leg = (kLegsByChain >> j) & 1u;
+    if (leg && (c.joints[j].flags & rtk::kJointSidesByChain) == 0) p.legs_by_chain = false;
+  }
+  return p;
 }
 
 ExportCheck check_export(const TrackerContents& contents, const ForestD& forest,
                          const std::vector<LabelledFrame>& frames, const DepthCamera& camera,
-                         const PredictOptions& predict, const ExportCheckOptions& options) {
+                         const ExportCheckOptions& options) {
+  const PredictOptions predict = predict_options_of(contents);
   const ModelBytes bytes = tracker_file_bytes(contents);
   puppet_tracker_info info{};
   if (puppet_tracker_check(bytes.data(), bytes.size(), &info) != PUPPET_OK) {
@@ -83,7 +108,7 @@ ExportCheck check_export(const TrackerContents& contents, const ForestD& forest,
       ++c.joints;
       sum += diff;
       c.worst_mode_difference_mm = std::max(c.worst_mode_difference_mm, diff);
-      if (diff > options.mode_tolerance_mm) ++c.modes_apart;
+      if (diff > options.mode_tolerance_mm) ++c.modes_apart, ++c.apart_by_joint[j];
     }
   }
   c.mean_mode_difference_mm = c.joints ? sum / static_cast<double>(c.joints) : 0;

@@ -7,6 +7,7 @@
 // that quantisation explains (votes rounded to whole mm and weights to 1/255).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -34,15 +35,20 @@ struct ExportCheck {
   std::size_t joints = 0;                          // joint modes compared
   double mean_mode_difference_mm = 0, worst_mode_difference_mm = 0;
   std::size_t modes_apart = 0;  // farther apart than `mode_tolerance_mm`
+  std::array<std::size_t, 20> apart_by_joint{};
   bool passed(const ExportCheckOptions& options = {}) const;
   std::string describe() const;
 };
 
+// The double path's options as the contents' settings and joints give them (the same
+// sample count, probe, vote capacity, bandwidths, iterations, legs by chain).
+PredictOptions predict_options_of(const TrackerContents& contents);
 
-// Runs both on `frames` (person-only depth, as the runtime's background-removed input).
-// Throws std::invalid_argument when the runtime refuses the contents.
+// Runs both on `frames` (person-only depth, as the runtime's background-removed input); the
+// forest must be the one the contents were exported from, votes dropped for the budget
+// included. Throws std::invalid_argument when the runtime refuses the contents.
 ExportCheck check_export(const TrackerContents& contents, const ForestD& forest,
                          const std::vector<LabelledFrame>& frames, const DepthCamera& camera,
-                         const PredictOptions& predict, const ExportCheckOptions& options = {});
+                         const ExportCheckOptions& options = {});
 
 }  // namespace puppet::trainer::tracker

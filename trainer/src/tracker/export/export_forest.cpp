@@ -17,10 +17,6 @@ std::int16_t to_i16(double v) {
   return static_cast<std::int16_t>(std::clamp<long>(std::lround(v), -32767, 32767));
 }
 
-std::uint8_t to_q8(double share) {
-  return static_cast<std::uint8_t>(std::clamp<long>(std::lround(share * 255), 1, 255));
-}
-
 std::uint16_t to_q15(double v) {
   return static_cast<std::uint16_t>(std::clamp<long>(std::lround(v * 32768), 0, 32768));
 }
@@ -66,47 +62,67 @@ std::uint64_t tracker_file_size(std::size_t trees, std::size_t nodes, std::size_
          padded(votes * sizeof(rtk::JointVote)) + padded(rtk::kRawValues * 2);
 }
 
+std::size_t fit_votes_to_budget(ForestD& forest, std::uint64_t budget_bytes) {
+  std::size_t nodes = 0, leaves = 0, votes = 0;
+  for (const TreeD& t : forest.trees) {
+    nodes += t.nodes.size(), leaves += t.leaves.size();
+    for (const LeafD& l : t.leaves) votes += l.votes.size();
+  }
+  const std::uint64_t base = tracker_file_size(forest.trees.size(), nodes, leaves, 0);
+  if (base > budget_bytes) {
+    throw std::invalid_argument("the forest's nodes and leaves alone take " + std::to_string(base) +
+                                " bytes, over the recipe's budget of " +
+                                std::to_string(budget_bytes) +
+                                " (fewer or shallower trees, or a larger min_samples_leaf)");
+  }
+  if (tracker_file_size(forest.trees.size(), nodes, leaves, votes) <= budget_bytes) return 0;
+  std::size_t kept = static_cast<std::size_t>((budget_bytes - base) / sizeof(rtk::JointVote));
+  while (kept > 0 && tracker_file_size(forest.trees.size(), nodes, leaves, kept) > budget_bytes)
+    --kept;
+  // The heaviest `kept` votes stay; at the lightest weight kept, the first in file order.
+  std::vector<double> weights;
+  for (const TreeD& t : forest.trees) {
+    for (const LeafD& l : t.leaves) {
+      for (const JointVoteD& v : l.votes) weights.push_back(v.weight);
+    }
+  }
+  std::vector<double> sorted = weights;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(kept), sorted.end(),
+                   std::greater<double>());
+  const double floor_weight = sorted[kept];
+  std::size_t above = 0;
+  for (double w : weights) above += w > floor_weight ? 1 : 0;
+  std::size_t at_floor = kept - std::min(kept, above);  // floor-weight votes that still fit
+  std::size_t dropped = 0;
+  for (TreeD& t : forest.trees) {
+    for (LeafD& l : t.leaves) {
+      std::vector<JointVoteD> keep;
+      for (const JointVoteD& v : l.votes) {
+        const bool stays = v.weight > floor_weight || (v.weight == floor_weight && at_floor > 0);
+        if (v.weight == floor_weight && stays) --at_floor;
+        if (stays) {
+          keep.push_back(v);
+        } else {
+          ++dropped;
+        }
+      }
+      l.votes = std::move(keep);
+    }
+  }
+  return dropped;
+}
+
 TrackerContents export_forest(const ForestD& forest, const formats::TrackerRecipe& recipe,
                               const DepthCamera& camera, ExportSummary* summary) {
   TrackerContents c = default_tracker_contents();
   apply_runtime(c.settings, c.joints, recipe, camera);
-  std::size_t nodes = 0, leaves = 0, votes = 0;
   int depth = 0;
-  for (const TreeD& t : forest.trees) {
-    nodes += t.nodes.size(), leaves += t.leaves.size();
-    for (const LeafD& l : t.leaves) votes += l.votes.size();
-    depth = std::max(depth, t.depth());
-  }
+  for (const TreeD& t : forest.trees) depth = std::max(depth, t.depth());
   if (depth > rtk::kMaxTreeDepth) {
     throw std::invalid_argument("the forest is " + std::to_string(depth) +
                                 " nodes deep; the tracker file takes at most 32");
   }
   c.settings.max_tree_depth = static_cast<std::uint16_t>(std::max(depth, 1));
-  // The lightest weight a vote may have and stay within the budget.
-  double floor_weight = 0;
-  std::size_t kept = votes;
-  const std::uint64_t base = tracker_file_size(forest.trees.size(), nodes, leaves, 0);
-  if (base > recipe.budget_bytes) {
-    throw std::invalid_argument("the forest's nodes and leaves alone take " + std::to_string(base) +
-                                " bytes, over the recipe's budget of " +
-                                std::to_string(recipe.budget_bytes) +
-                                " (fewer or shallower trees, or a larger min_samples_leaf)");
-  }
-  if (tracker_file_size(forest.trees.size(), nodes, leaves, votes) > recipe.budget_bytes) {
-    std::vector<double> weights;
-    for (const TreeD& t : forest.trees) {
-      for (const LeafD& l : t.leaves) {
-        for (const JointVoteD& v : l.votes) weights.push_back(v.weight);
-      }
-    }
-    std::sort(weights.begin(), weights.end(), std::greater<double>());
-    kept = static_cast<std::size_t>((recipe.budget_bytes - base) / sizeof(rtk::JointVote));
-    while (kept > 0 &&
-           tracker_file_size(forest.trees.size(), nodes, leaves, kept) > recipe.budget_bytes)
-      --kept;
-    floor_weight = kept < weights.size() ? weights[kept] : 0;
-  }
-  std::size_t dropped = 0;
   for (const TreeD& t : forest.trees) {
     rtk::TreeEntry e{
         static_cast<std::uint32_t>(c.nodes.size()), static_cast<std::uint32_t>(t.nodes.size()),
@@ -126,27 +142,27 @@ TrackerContents export_forest(const ForestD& forest, const formats::TrackerRecip
       r.part = static_cast<std::uint8_t>(l.top_part());
       r.part_q8 = static_cast<std::uint8_t>(l.top_part_q8());
       for (const JointVoteD& v : l.votes) {
-        // Ties at the floor: the first ones in file order stay, up to the count kept.
-        if (v.weight < floor_weight || (floor_weight > 0 && c.votes.size() >= kept)) {
-          ++dropped;
-          continue;
-        }
         rtk::JointVote q{};
         q.offset_mm[0] = to_i16(v.offset_mm.x);
         q.offset_mm[1] = to_i16(v.offset_mm.y);
         q.offset_mm[2] = to_i16(v.offset_mm.z);
         q.joint = static_cast<std::uint8_t>(v.joint);
-        q.weight_q8 = to_q8(v.weight);
+        q.weight_q8 = static_cast<std::uint8_t>(share_q8(v.weight));
         c.votes.push_back(q);
       }
       r.vote_count = static_cast<std::uint8_t>(c.votes.size() - r.first_vote);
       c.leaves.push_back(r);
     }
   }
+  if (tracker_file_size(c.trees.size(), c.nodes.size(), c.leaves.size(), c.votes.size()) >
+      recipe.budget_bytes) {
+    throw std::invalid_argument("the forest takes more than the recipe's budget of " +
+                                std::to_string(recipe.budget_bytes) +
+                                " bytes (fit_votes_to_budget first)");
+  }
   if (summary) {
     summary->nodes = c.nodes.size(), summary->leaves = c.leaves.size(),
     summary->votes = c.votes.size();
-    summary->votes_dropped = dropped;
     summary->max_depth = depth;
     summary->bytes =
         tracker_file_size(c.trees.size(), c.nodes.size(), c.leaves.size(), c.votes.size());

@@ -22,7 +22,13 @@ struct ExportSummary {
   int max_depth = 0;
 };
 
-// Throws std::invalid_argument when the forest cannot fit the budget.
+// Drops the lightest votes of the forest until its file fits `budget_bytes` (the heaviest
+// stay; at the lightest weight kept, the first in file order); the count dropped. Throws
+// std::invalid_argument when the nodes and leaves alone do not fit.
+std::size_t fit_votes_to_budget(ForestD& forest, std::uint64_t budget_bytes);
+
+// The forest's records (within the budget: fit_votes_to_budget first, else it throws
+// std::invalid_argument).
 TrackerContents export_forest(const ForestD& forest, const formats::TrackerRecipe& recipe,
                               const DepthCamera& camera, ExportSummary* summary = nullptr);
 

@@ -10,9 +10,12 @@ int LeafD::top_part() const {
   return static_cast<int>(std::max_element(parts.begin(), parts.end()) - parts.begin());
 }
 
-int LeafD::top_part_q8() const {
-  const double share = parts[static_cast<std::size_t>(top_part())];
+int share_q8(double share) {
   return static_cast<int>(std::clamp<long>(std::lround(share * 255), 1, 255));
+}
+
+int LeafD::top_part_q8() const {
+  return share_q8(parts[static_cast<std::size_t>(top_part())]);
 }
 
 int TreeD::depth() const {

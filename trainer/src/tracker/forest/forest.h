@@ -14,6 +14,9 @@
 
 namespace puppet::trainer::tracker {
 
+// A share in (0, 1] as the tracker file stores it: 1..255 (1/255 each), at least 1.
+int share_q8(double share);
+
 struct SplitNode {
   std::int16_t u[2] = {0, 0}, v[2] = {0, 0};  // probe offsets, mm in the pixel's plane
   std::int16_t threshold_mm = 0;              // f < threshold: left

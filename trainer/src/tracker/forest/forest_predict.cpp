@@ -113,7 +113,10 @@ ForestPrediction predict_forest(const ForestD& forest, const std::vector<std::ui
     const std::uint16_t z = depth_mm[i];
     const std::int32_t scale = probe_scale_q16(focal_q16, z);
     const Vec3 point = camera.point_at(c, r, z);
-    const double area = static_cast<double>(z) * z / 16384;  // the runtime's (z^2 + 2^13) >> 14
+    // The runtime's weights exactly: the file's 1/255 weight times the pixel's area in its
+    // integer form, (z^2 + 2^13) >> 14, so that the heaviest vote (a mean-shift seed) and ties
+    // between votes are the runtime's.
+    const double area = static_cast<double>((std::uint32_t{z} * z + 8192) >> 14);
     std::array<double, kPartCount> parts{};
     std::vector<const LeafD*> reached;
     for (const TreeD& tree : forest.trees) {
@@ -126,8 +129,8 @@ ForestPrediction predict_forest(const ForestD& forest, const std::vector<std::ui
     // The runtime casts a sample's votes tree by tree after all its walks.
     for (const LeafD* leaf : reached) {
       for (const JointVoteD& v : leaf->votes) {
-        lists[static_cast<std::size_t>(v.joint)].add({point + v.offset_mm, v.weight * area},
-                                                     capacity);
+        lists[static_cast<std::size_t>(v.joint)].add(
+            {point + v.offset_mm, share_q8(v.weight) * area}, capacity);
       }
     }
     out.sample_part.push_back(

@@ -32,8 +32,8 @@ struct TrackerFit {
 };
 
 // Throws formats::FormatError for unreadable data, std::invalid_argument for a recipe whose
-// data or budget cannot make a tracker, or an export the runtime does not run as the double
-// path does (a bug: the check's numbers say what differs).
+// data or budget cannot make a tracker. The export's check is in the report: a caller must
+// not write a tracker whose check failed (a bug: its numbers say what differs).
 TrackerFit fit_tracker(const formats::TrackerRecipe& recipe, const ProgressFn& progress = {});
 
 }  // namespace puppet::trainer::tracker
