@@ -17,6 +17,7 @@
 #include "tracker/synthetic/calibration.h"
 #include "tracker/synthetic/pose_sampler.h"
 #include "tracker/synthetic/scene.h"
+#include "tracker/synthetic/training_frames.h"
 #include "tracker/training/fit_tracker.h"
 
 using namespace puppet;
@@ -74,6 +75,7 @@ TEST_CASE("a tiny tracker trains from synthetic depth alone, deterministically, 
   const TrackerFit one = fit_tracker(tiny_recipe(1));
   const TrackerFit two = fit_tracker(tiny_recipe(2));
   CHECK(one.report.synthetic_frames == 160);
+  INFO(one.report.check.describe());
   CHECK(one.report.check.passed());
   CHECK(one.report.check.sample_mismatches == 0);
   CHECK(one.report.check.frames > 0);
@@ -87,6 +89,30 @@ TEST_CASE("a tiny tracker trains from synthetic depth alone, deterministically, 
   CHECK(info.trees == 1);
   CHECK(info.max_tree_depth <= 12);
   CHECK(info.workspace_bytes <= 1024u * 1024u);
+}
+
+TEST_CASE("the export check fails an export whose records are wrong") {
+  TrackerFit fit = fit_tracker(tiny_recipe(2));
+  REQUIRE(fit.report.check.passed());
+  std::vector<LabelledFrame> frames;
+  {
+    synthetic::SyntheticRecipe s;
+    s.frames = 12;
+    s.seed = 99;
+    frames = synthetic::render_training_frames(s, {}, nullptr);
+  }
+  const DepthCamera camera;
+  CHECK(check_export(fit.contents, fit.forest, frames, camera).passed());
+  // Vote offsets written with x and z exchanged: the runtime still runs, every joint moves.
+  TrackerContents wrong = fit.contents;
+  for (auto& v : wrong.votes) std::swap(v.offset_mm[0], v.offset_mm[2]);
+  const ExportCheck bad = check_export(wrong, fit.forest, frames, camera);
+  INFO(bad.describe());
+  CHECK_FALSE(bad.passed());
+  // Parts written one off: the samples' parts differ.
+  TrackerContents parts = fit.contents;
+  for (auto& l : parts.leaves) l.part = static_cast<std::uint8_t>((l.part + 1) % kPartCount);
+  CHECK(check_export(parts, fit.forest, frames, camera).sample_mismatches > 0);
 }
 
 TEST_CASE("the runtime runs it on a room's raw depth: background learned, a person walks in") {

@@ -39,6 +39,7 @@ TEST_CASE("a small real-depth tracker places the joints of people it never saw")
   r.forest.subset = 2000;
   const TrackerFit fit = fit_tracker(r);
   CHECK(fit.report.real_frames > 300);
+  INFO(fit.report.check.describe());
   CHECK(fit.report.check.passed());
   const trainer::ModelBytes bytes = tracker_file_bytes(fit.contents);
   const std::vector<std::uint8_t> file(bytes.data(), bytes.data() + bytes.size());

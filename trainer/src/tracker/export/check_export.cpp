@@ -11,27 +11,21 @@
 namespace puppet::trainer::tracker {
 
 bool ExportCheck::passed(const ExportCheckOptions& o) const {
-  return sample_mismatches == 0 && mean_mode_difference_mm <= o.mean_difference_mm &&
-         static_cast<double>(modes_apart) <= o.modes_apart_share * static_cast<double>(joints);
+  return sample_mismatches == 0 && median_mode_difference_mm <= o.median_difference_mm &&
+         std::fabs(runtime_within - double_within) <= o.accuracy_difference;
 }
 
 std::string ExportCheck::describe() const {
-  char text[320];
+  char text[400];
   std::snprintf(text, sizeof text,
-                "%zu frames: %zu samples, %zu whose pixel or part differ; %zu joint modes, mean "
-                "difference %.2f mm, worst %.1f mm, %zu farther apart than the tolerance",
-                frames, samples, sample_mismatches, joints, mean_mode_difference_mm,
-                worst_mode_difference_mm, modes_apart);
-  std::string out = text;
-  if (modes_apart) {
-    out += " (by joint:";
-    for (std::size_t j = 0; j < apart_by_joint.size(); ++j) {
-      if (apart_by_joint[j])
-        out += " " + std::to_string(j) + ":" + std::to_string(apart_by_joint[j]);
-    }
-    out += ")";
-  }
-  return out;
+                "%zu frames: %zu samples, %zu whose pixel or part differ; %zu joint modes, "
+                "median difference %.2f mm, mean %.2f, worst %.1f, %zu farther apart than 20 mm, "
+                "%zu leg pairs' sides tipped; within 10 cm of the frames' joints %.3f (runtime) "
+                "and %.3f (double path)",
+                frames, samples, sample_mismatches, joints, median_mode_difference_mm,
+                mean_mode_difference_mm, worst_mode_difference_mm, modes_apart, sides_tipped,
+                runtime_within, double_within);
+  return text;
 }
 
 PredictOptions predict_options_of(const TrackerContents& c) {
@@ -67,6 +61,8 @@ ExportCheck check_export(const TrackerContents& contents, const ForestD& forest,
   }
   ExportCheck c;
   double sum = 0;
+  std::vector<double> differences;
+  std::size_t truth = 0, runtime_near = 0, double_near = 0;
   for (const LabelledFrame& f : frames) {
     puppet_tracker_reset(t);  // each frame on its own: no seed from a last frame
     puppet_depth_image image{};
@@ -99,19 +95,52 @@ ExportCheck check_export(const TrackerContents& contents, const ForestD& forest,
                         trace.sample_part[k] == d.sample_part[k];
       if (!same) ++c.sample_mismatches;
     }
+    const auto runtime_at = [&](std::size_t j) {
+      return formats::Vec3{static_cast<double>(trace.vote_joint_mm[j][0]),
+                           static_cast<double>(trace.vote_joint_mm[j][1]),
+                           static_cast<double>(trace.vote_joint_mm[j][2])};
+    };
+    // A leg pair whose two modes agree with the sides the other way round: the chain's two
+    // assignments cost nearly the same (a person turned side on), and the rounding tipped it.
+    std::array<formats::Vec3, 20> doubles;
+    for (std::size_t j = 0; j < 20; ++j) doubles[j] = d.joints[j].position_mm;
+    for (std::size_t l = 13; l <= 15; ++l) {
+      const std::size_t r = l + 4;
+      if (!predict.legs_by_chain) break;
+      const double tol = options.mode_tolerance_mm;
+      const bool crossed = formats::norm(runtime_at(l) - doubles[r]) <= tol &&
+                           formats::norm(runtime_at(r) - doubles[l]) <= tol;
+      const bool straight = formats::norm(runtime_at(l) - doubles[l]) <= tol &&
+                            formats::norm(runtime_at(r) - doubles[r]) <= tol;
+      if (crossed && !straight) {
+        std::swap(doubles[l], doubles[r]);
+        ++c.sides_tipped;
+      }
+    }
     for (std::size_t j = 0; j < 20; ++j) {
       if (!d.joints[j].voted || trace.vote_confidence_q15[j] == 0) continue;
-      const formats::Vec3 r{static_cast<double>(trace.vote_joint_mm[j][0]),
-                            static_cast<double>(trace.vote_joint_mm[j][1]),
-                            static_cast<double>(trace.vote_joint_mm[j][2])};
-      const double diff = formats::norm(r - d.joints[j].position_mm);
+      const double diff = formats::norm(runtime_at(j) - doubles[j]);
+      differences.push_back(diff);
       ++c.joints;
       sum += diff;
       c.worst_mode_difference_mm = std::max(c.worst_mode_difference_mm, diff);
       if (diff > options.mode_tolerance_mm) ++c.modes_apart, ++c.apart_by_joint[j];
     }
+    for (std::size_t j = 0; j < 20; ++j) {
+      ++truth;
+      runtime_near += formats::norm(runtime_at(j) - f.joints[j]) < 100 ? 1 : 0;
+      double_near += formats::norm(d.joints[j].position_mm - f.joints[j]) < 100 ? 1 : 0;
+    }
   }
   c.mean_mode_difference_mm = c.joints ? sum / static_cast<double>(c.joints) : 0;
+  if (!differences.empty()) {
+    std::nth_element(differences.begin(),
+                     differences.begin() + static_cast<std::ptrdiff_t>(differences.size() / 2),
+                     differences.end());
+    c.median_mode_difference_mm = differences[differences.size() / 2];
+  }
+  c.runtime_within = truth ? static_cast<double>(runtime_near) / truth : 0;
+  c.double_within = truth ? static_cast<double>(double_near) / truth : 0;
   return c;
 }
 

@@ -21,21 +21,27 @@
 namespace puppet::trainer::tracker {
 
 // Mean shift with a flat kernel is not continuous in its votes: where two modes are nearly
-// as dense, the runtime's whole-mm votes and 1/255 weights can tip it to the other one. So a
-// few modes may lie apart; most must agree, and the mean difference stays near the rounding.
+// as dense, the runtime's whole-mm votes and 1/255 weights can tip it to the other one, and
+// a leg pair's second mode and sides follow the first. So some modes lie apart (on a small
+// forest, a tenth or more), while most agree to rounding: the check holds the median
+// difference to rounding, and the two paths' accuracy against the frames' own joints to
+// each other, which a wrong record, offset or rule would break.
 struct ExportCheckOptions {
-  double mode_tolerance_mm = 20;    // a mode farther than this from the double path's ...
-  double modes_apart_share = 0.05;  // ... in at most this share of the joints
-  double mean_difference_mm = 10;   // and the mean difference at most this
+  double mode_tolerance_mm = 20;      // a mode farther than this counts as apart (reported)
+  double median_difference_mm = 3;    // the median difference at most this
+  double accuracy_difference = 0.03;  // the shares within 10 cm of the joints this close
 };
 
 struct ExportCheck {
   std::size_t frames = 0;
   std::size_t samples = 0, sample_mismatches = 0;  // sample pixels or parts that differ
   std::size_t joints = 0;                          // joint modes compared
-  double mean_mode_difference_mm = 0, worst_mode_difference_mm = 0;
+  double mean_mode_difference_mm = 0, median_mode_difference_mm = 0, worst_mode_difference_mm = 0;
   std::size_t modes_apart = 0;  // farther apart than `mode_tolerance_mm`
   std::array<std::size_t, 20> apart_by_joint{};
+  std::size_t sides_tipped = 0;  // leg pairs alike but for which side is which (a near tie)
+  // Joints within 10 cm of the frames' own joints: by the runtime, by the double path.
+  double runtime_within = 0, double_within = 0;
   bool passed(const ExportCheckOptions& options = {}) const;
   std::string describe() const;
 };
