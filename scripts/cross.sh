@@ -4,9 +4,12 @@
 # the host's fingerprint, bit for bit, on each.
 #
 #   1. the host trains the sample model and cuts a clip from the held-out performer;
-#      puppet-clip-hash prints the host's fingerprint of the model over it;
-#   2. aarch64 and armhf Linux: the runtime, its tests and puppet-clip-hash, run under
-#      qemu-user by ctest, which compares the fingerprint with the host's;
+#      puppet-clip-hash prints the host's fingerprint of the model over it; likewise a small
+#      tracker (models/tracker/tiny.toml) over real recorded depth (MSR Action3D, from
+#      ../shared/data), puppet-tracker-hash;
+#   2. aarch64 and armhf Linux: the runtime, its tests, puppet-clip-hash and
+#      puppet-tracker-hash, run under qemu-user by ctest, which compares both fingerprints with
+#      the host's;
 #   3. Cortex-M4F and Cortex-M0: the example firmware (model and clip in flash), run on QEMU's
 #      mps2-an386 and mps2-an385 boards by ctest, compared the same way;
 #   4. the installed package: a separate project built against the host's and the aarch64
@@ -33,16 +36,37 @@ line=$("$host/bin/puppet-clip-hash" "$model" "$clip")
 echo "host: $line"
 hash=${line##*hash 0x}
 
-declare -A result
+step "host: a small tracker over recorded depth"
+tracker_flags=()
+depth=../shared/data/depth/msr-action3d-full/a16_s09_e01_sdepth.mat
+if [ -f "$depth" ]; then
+  "$host/bin/puppet-train" tracker fit models/tracker/tiny.toml -o "$out/tiny.ptk" | tail -n 2
+  "$host/bin/puppet-run" depth-frames "$depth" "$out/depth.clip"
+  tracker_file=$(realpath "$out/tiny.ptk")
+  depth_clip=$(realpath "$out/depth.clip")
+  tline=$("$host/bin/puppet-tracker-hash" "$tracker_file" "$depth_clip")
+  echo "host: $tline"
+  thash=${tline##*hash 0x}
+  tracker_flags=(-DPUPPET_TRACKER_FILE="$tracker_file" -DPUPPET_TRACKER_CLIP="$depth_clip"
+                 -DPUPPET_TRACKER_REFERENCE_HASH="$thash")
+else
+  echo "host: no $depth (../shared/data): the tracker's fingerprint is not compared"
+fi
+
+declare -A result tresult
 for target in aarch64-linux-gnu arm-linux-gnueabihf cortex-m4f cortex-m0; do
   step "$target"
   dir=build-cross/$target
   cmake -S . -B "$dir" -DCMAKE_TOOLCHAIN_FILE="toolchains/$target.cmake" -DCMAKE_BUILD_TYPE=Release \
     -DPUPPET_RUNTIME_ONLY=ON -DPUPPET_FIRMWARE_MODEL="$model" -DPUPPET_FIRMWARE_CLIP="$clip" \
-    -DPUPPET_REFERENCE_HASH="$hash" -DCMAKE_INSTALL_PREFIX="$PWD/$dir/install" >/dev/null
+    -DPUPPET_REFERENCE_HASH="$hash" -DCMAKE_INSTALL_PREFIX="$PWD/$dir/install" \
+    "${tracker_flags[@]}" >/dev/null
   cmake --build "$dir" -j"$jobs" >/dev/null
   (cd "$dir" && ctest --output-on-failure -j"$jobs" | tail -n 3)
-  result[$target]="$(grep -ho 'hash 0x[0-9a-f]*: the same as the host' "$dir"/Testing/Temporary/LastTest.log | head -n 1)"
+  result[$target]="$(grep -ho "hash 0x$hash: the same as the host" "$dir"/Testing/Temporary/LastTest.log | head -n 1)"
+  if [ ${#tracker_flags[@]} -gt 0 ] && [[ $target == *linux* ]]; then
+    tresult[$target]="$(grep -ho "hash 0x$thash: the same as the host" "$dir"/Testing/Temporary/LastTest.log | head -n 1)"
+  fi
 done
 
 step "the installed package, used by a separate project"
@@ -67,3 +91,10 @@ step "every target gave the host's fingerprint 0x$hash"
 for target in aarch64-linux-gnu arm-linux-gnueabihf cortex-m4f cortex-m0; do
   printf '  %-22s %s\n' "$target" "${result[$target]}"
 done
+if [ ${#tracker_flags[@]} -gt 0 ]; then
+  step "the ARM Linux targets gave the host's tracker fingerprint 0x$thash"
+  for target in aarch64-linux-gnu arm-linux-gnueabihf; do
+    printf '  %-22s %s\n' "$target" "${tresult[$target]:-MISSING}"
+    [ -n "${tresult[$target]:-}" ] || { echo "cross: $target's tracker fingerprint is missing"; exit 1; }
+  done
+fi

@@ -11,6 +11,7 @@ void add_kinect(CLI::App& app, int& exit_code);  // kinect_command.cpp
 void add_check(CLI::App& app, int& exit_code);   // check_command.cpp
 void add_frames(CLI::App& app, int& exit_code);  // frames_command.cpp
 void add_track(CLI::App& app, int& exit_code);   // track_command.cpp
+void add_depth_frames(CLI::App& app, int& exit_code);  // depth_frames_command.cpp
 // MODEL RECORDING --out OUT: the positional form on the program itself (run_command.cpp).
 void add_run(CLI::App& app, int& exit_code);
 

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cli::add_check(app, exit_code);
   cli::add_frames(app, exit_code);
   cli::add_track(app, exit_code);
+  cli::add_depth_frames(app, exit_code);
   cli::add_run(app, exit_code);
 
   try {

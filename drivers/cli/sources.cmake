@@ -7,5 +7,6 @@ target_sources(puppet-run PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/check_command.cpp
   ${CMAKE_CURRENT_LIST_DIR}/frames_command.cpp
   ${CMAKE_CURRENT_LIST_DIR}/track_command.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/depth_frames_command.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_command.cpp
 )

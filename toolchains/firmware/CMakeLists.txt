@@ -10,11 +10,27 @@
 set(PUPPET_FIRMWARE_MODEL "" CACHE FILEPATH "The model the firmware carries in flash")
 set(PUPPET_FIRMWARE_CLIP "" CACHE FILEPATH "The clip of user frames the firmware carries")
 set(PUPPET_REFERENCE_HASH "" CACHE STRING "The host's fingerprint of the model over the clip")
+# The tracker's twin (Linux targets: its workspace is near 1 MB, more than the boards' RAM).
+set(PUPPET_TRACKER_FILE "" CACHE FILEPATH "A tracker file (puppet-train tracker fit ... -o)")
+set(PUPPET_TRACKER_CLIP "" CACHE FILEPATH "A depth clip (puppet-run depth-frames DEPTH CLIP)")
+set(PUPPET_TRACKER_REFERENCE_HASH "" CACHE STRING "The host's fingerprint of the tracker over it")
 set(compare ${PROJECT_SOURCE_DIR}/cmake/CompareClipHash.cmake)
 
 if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
-  add_executable(puppet-clip-hash clip_hash_main.c clip_run.c)
+  add_executable(puppet-clip-hash clip_hash_main.c clip_run.c read_file.c)
   target_link_libraries(puppet-clip-hash PRIVATE puppet_runtime puppet_warnings)
+  add_executable(puppet-tracker-hash tracker_hash_main.c tracker_clip.c clip_run.c read_file.c)
+  target_link_libraries(puppet-tracker-hash PRIVATE puppet_runtime puppet_warnings)
+  if(PUPPET_TRACKER_REFERENCE_HASH AND PUPPET_BUILD_TESTS)
+    set(run ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:puppet-tracker-hash>
+            ${PUPPET_TRACKER_FILE} ${PUPPET_TRACKER_CLIP})
+    add_test(NAME tracker_hash_equals_host COMMAND ${CMAKE_COMMAND} "-DRUN=${run}"
+             -DEXPECTED=${PUPPET_TRACKER_REFERENCE_HASH} -P ${compare})
+    add_test(NAME tracker_hash_catches_one_flipped_bit COMMAND ${CMAKE_COMMAND}
+             "-DRUN=${run};--perturb;3" -DEXPECTED=${PUPPET_TRACKER_REFERENCE_HASH} -P ${compare})
+    set_tests_properties(tracker_hash_catches_one_flipped_bit PROPERTIES
+      PASS_REGULAR_EXPRESSION "hash 0x[0-9a-f]+ differs from the host's")
+  endif()
   if(PUPPET_REFERENCE_HASH AND PUPPET_BUILD_TESTS)
     set(run ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:puppet-clip-hash>
             ${PUPPET_FIRMWARE_MODEL} ${PUPPET_FIRMWARE_CLIP})

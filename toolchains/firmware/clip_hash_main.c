@@ -6,34 +6,7 @@
 #include <string.h>
 
 #include "clip_run.h"
-
-static unsigned char* read_all(const char* path, size_t* size) {
-  FILE* f = fopen(path, "rb");
-  if (f == NULL) {
-    fprintf(stderr, "puppet-clip-hash: cannot open %s\n", path);
-    return NULL;
-  }
-  size_t capacity = 1 << 16, used = 0;
-  unsigned char* bytes = malloc(capacity);
-  for (;;) {
-    if (bytes == NULL) break;
-    used += fread(bytes + used, 1, capacity - used, f);
-    if (used < capacity) break;
-    capacity *= 2;
-    unsigned char* grown = realloc(bytes, capacity);
-    if (grown == NULL) free(bytes);
-    bytes = grown;
-  }
-  const int failed = ferror(f);
-  fclose(f);
-  if (bytes == NULL || failed) {
-    fprintf(stderr, "puppet-clip-hash: cannot read %s\n", path);
-    free(bytes);
-    return NULL;
-  }
-  *size = used;
-  return bytes;
-}
+#include "read_file.h"
 
 int main(int argc, char** argv) {
   long perturb = -1;
@@ -47,8 +20,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   size_t model_size = 0, clip_size = 0;
-  unsigned char* model = read_all(argv[1], &model_size); /* malloc: 8-byte aligned */
-  unsigned char* clip = model ? read_all(argv[2], &clip_size) : NULL;
+  unsigned char* model =
+      read_whole_file("puppet-clip-hash", argv[1], &model_size); /* malloc: 8-byte aligned */
+  unsigned char* clip = model ? read_whole_file("puppet-clip-hash", argv[2], &clip_size) : NULL;
   if (clip == NULL) {
     free(model);
     return 1;

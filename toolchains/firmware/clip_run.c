@@ -2,20 +2,7 @@
 
 #include <string.h>
 
-static uint64_t fnv1a_bytes(uint64_t hash, const uint8_t* bytes, size_t size) {
-  for (size_t i = 0; i < size; ++i) {
-    hash ^= bytes[i];
-    hash *= 0x100000001b3ull;
-  }
-  return hash;
-}
-
-/* One int32 as its four little-endian bytes, whatever the target's byte order. */
-static uint64_t fnv1a_i32(uint64_t hash, int32_t value) {
-  const uint32_t u = (uint32_t)value;
-  const uint8_t bytes[4] = {(uint8_t)u, (uint8_t)(u >> 8), (uint8_t)(u >> 16), (uint8_t)(u >> 24)};
-  return fnv1a_bytes(hash, bytes, 4);
-}
+#include "fingerprint.h"
 
 static int32_t read_i32(const uint8_t* p) {
   return (int32_t)((uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 |
@@ -36,7 +23,7 @@ static void read_frame(const uint8_t* record, puppet_user_frame* frame) {
 clip_run_result clip_run(const void* model, size_t model_size, const uint8_t* frames,
                          uint32_t frame_count, void* workspace, size_t workspace_size,
                          int32_t* rotations, uint32_t joint_capacity, int32_t perturb_frame) {
-  clip_run_result result = {PUPPET_OK, 0, 0, 0, 0xcbf29ce484222325ull};
+  clip_run_result result = {PUPPET_OK, 0, 0, 0, PUPPET_FNV_OFFSET};
   puppet_instance* instance = NULL;
   result.status = puppet_instance_init(workspace, workspace_size, model, model_size, &instance);
   if (result.status != PUPPET_OK) return result;
