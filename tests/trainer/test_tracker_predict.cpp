@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "puppet/tracker.h"
+#include "tracker/export/check_export.h"
 #include "tracker/export/export_forest.h"
 #include "tracker/forest/forest_predict.h"
 
@@ -90,11 +91,8 @@ TEST_CASE("the double path samples, labels and places joints as the runtime does
   const puppet::trainer::ModelBytes file = tracker_file_bytes(contents);
   puppet_tracker_info info{};
   REQUIRE(puppet_tracker_check(file.data(), file.size(), &info) == PUPPET_OK);
-  PredictOptions options;
-  options.sample_pixels = recipe.runtime.sample_pixels;
-  options.vote_capacity = recipe.runtime.vote_capacity;
-  options.iterations = recipe.runtime.mean_shift_iterations;
-  options.bandwidth_mm.fill(recipe.runtime.bandwidth_mm);
+  // The double path's settings as the file holds them (each joint's own bandwidth among them).
+  const PredictOptions options = predict_options_of(contents);
   int legs_compared = 0;
   double worst_mm = 0, worst_confidence = 0;
   for (int frame = 0; frame < 4; ++frame) {
