@@ -45,7 +45,8 @@ LeafD leaf_voting(int part, std::vector<JointVoteD> votes) {
 
 // Tree 0 tells the legs from the torso by depth (v far off the image: f = z - 10000), each
 // leg's leaf voting the other leg's knee and ankle; tree 1 tells the torso's top band (the
-// pixel 150 mm above off the person) from the rest.
+// pixel 150 mm above off the person) from the rest, the band voting for the left arm's
+// shoulder, elbow and wrist (the last two within their parents' reach).
 ForestD hand_forest() {
   ForestD f;
   TreeD legs;
@@ -58,7 +59,10 @@ ForestD hand_forest() {
   TreeD top;
   top.nodes = {split(0, 1000, 2, -150), leaf(0), leaf(1)};
   top.leaves = {leaf_voting(1, {{2, {0, -30, 60}, 50 / 255.0}}),
-                leaf_voting(4, {{3, {0, 50, 60}, 200 / 255.0}, {4, {-150, -50, 60}, 30 / 255.0}})};
+                leaf_voting(4, {{3, {0, 50, 60}, 200 / 255.0},
+                                {4, {-150, -50, 60}, 30 / 255.0},
+                                {5, {-180, -300, 60}, 30 / 255.0},
+                                {6, {-180, -560, 60}, 30 / 255.0}})};
   f.trees = {legs, top};
   return f;
 }
@@ -93,7 +97,7 @@ TEST_CASE("the double path samples, labels and places joints as the runtime does
   REQUIRE(puppet_tracker_check(file.data(), file.size(), &info) == PUPPET_OK);
   // The double path's settings as the file holds them (each joint's own bandwidth among them).
   const PredictOptions options = predict_options_of(contents);
-  int legs_compared = 0;
+  int legs_compared = 0, reach_compared = 0;
   double worst_mm = 0, worst_confidence = 0;
   for (int frame = 0; frame < 4; ++frame) {
     INFO("frame " << frame);
@@ -143,12 +147,15 @@ TEST_CASE("the double path samples, labels and places joints as the runtime does
       worst_mm = std::max(worst_mm, d);
       worst_confidence = std::max(worst_confidence, dc);
       if (j == 13 || j == 17) legs_compared += 1;
+      if (j == 5 || j == 6) reach_compared += 1;
     }
     // The legs came out on their sides (the leaves have them crossed).
     CHECK(p.joints[13].position_mm.x < 0);
     CHECK(p.joints[17].position_mm.x > 0);
   }
   CHECK(legs_compared == 8);
+  CHECK(reach_compared == 8);
+  REQUIRE((contents.joints[6].flags & rtk::kJointWithinReach) != 0);
   std::printf("measured: double path vs runtime, joints within %.2f mm, confidences within %.4f\n",
               worst_mm, worst_confidence);
 }

@@ -153,19 +153,21 @@ class RecipeReader : TomlSchema {
   }
   void read_votes(const Section& s, TrackerRecipe::Votes& v) const {
     check_keys(s, {"radius_torso_mm", "radius_head_mm", "radius_limb_mm", "bandwidth_mm",
-                   "min_weight", "max_per_leaf"});
+                   "min_weight", "max_per_leaf", "from_own_parts"});
     v.radius_torso_mm = number(s, "radius_torso_mm", 10, 2000, v.radius_torso_mm);
     v.radius_head_mm = number(s, "radius_head_mm", 10, 2000, v.radius_head_mm);
     v.radius_limb_mm = number(s, "radius_limb_mm", 10, 2000, v.radius_limb_mm);
     v.bandwidth_mm = number(s, "bandwidth_mm", 1, 1000, v.bandwidth_mm);
     v.min_weight = number(s, "min_weight", 0, 1, v.min_weight);
     v.max_per_leaf = integer(s, "max_per_leaf", 1, 20, v.max_per_leaf);
+    v.from_own_parts = opt_bool(s, "from_own_parts").value_or(v.from_own_parts);
   }
   void read_runtime(const Section& s, TrackerRecipe::Runtime& t) const {
-    check_keys(s, {"sample_pixels", "vote_capacity", "mean_shift_iterations", "bandwidth_mm",
-                   "background_frames", "background_margin_mm", "floor_margin_mm",
-                   "min_person_pixels", "join_depth_mm", "lost_frames", "tracked_confidence",
-                   "inferred_confidence", "smoothing", "bone_tolerance", "legs_by_chain"});
+    check_keys(s,
+               {"sample_pixels", "vote_capacity", "mean_shift_iterations", "bandwidth_mm",
+                "background_frames", "background_margin_mm", "floor_margin_mm", "min_person_pixels",
+                "join_depth_mm", "lost_frames", "tracked_confidence", "inferred_confidence",
+                "smoothing", "bone_tolerance", "legs_by_chain", "arms_within_reach"});
     t.sample_pixels = integer(s, "sample_pixels", 1, 16384, t.sample_pixels);
     t.vote_capacity = integer(s, "vote_capacity", 16, 4096, t.vote_capacity);
     t.mean_shift_iterations = integer(s, "mean_shift_iterations", 1, 32, t.mean_shift_iterations);
@@ -188,6 +190,7 @@ class RecipeReader : TomlSchema {
     t.smoothing = number(s, "smoothing", 0.01, 1, t.smoothing);
     t.bone_tolerance = number(s, "bone_tolerance", 0.01, 1, t.bone_tolerance);
     t.legs_by_chain = opt_bool(s, "legs_by_chain").value_or(t.legs_by_chain);
+    t.arms_within_reach = opt_bool(s, "arms_within_reach").value_or(t.arms_within_reach);
   }
 };
 

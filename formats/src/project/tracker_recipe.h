@@ -77,6 +77,9 @@ struct TrackerRecipe {
     double bandwidth_mm = 60;  // mean shift over a leaf's offsets
     double min_weight = 0.05;
     int max_per_leaf = 8;
+    // Only the pixels of the parts near a joint (its bones, its side) learn to vote for it.
+    // Off: measured no better (docs/formats/tracker-recipe.md).
+    bool from_own_parts = false;
   } votes;
 
   // [runtime]: what goes into the file's settings for the runtime.
@@ -101,6 +104,8 @@ struct TrackerRecipe {
     // Knees, ankles and feet placed from both legs' votes, the sides by the hips
     // (kJointSidesByChain, docs/runtime/tracker.md "Votes and mean shift").
     bool legs_by_chain = true;
+    // Elbows, wrists and hands sought within their parents' reach (kJointWithinReach).
+    bool arms_within_reach = true;
   } runtime;
 };
 

@@ -54,12 +54,21 @@ bool check_joints(Opening& o) {
       p = &o.refuse_in(kSectionJoints).add("joint ").add(j).add(": bone bounds ");
       p->add(uint32_t{r.bone_min_mm}).add(" to ").add(uint32_t{r.bone_max_mm});
       p->add(" mm are not 1 <= min <= max <= 2000 (HipCenter: 0 and 0)");
-    } else if (r.max_step_mm == 0 || r.reserved != 0 || (r.flags & ~kJointSidesByChain) != 0) {
+    } else if (r.max_step_mm == 0 || r.reserved != 0 ||
+               (r.flags & ~(kJointSidesByChain | kJointWithinReach)) != 0) {
       p = &o.refuse_in(kSectionJoints).add("joint ").add(j);
       p->add(": max_step_mm 0, an unknown flag or a reserved field not 0");
     } else if (r.flags != 0 && o.view.file.header->version_minor < 1) {
       p = &o.refuse_in(kSectionJoints).add("joint ").add(j);
       p->add(": joint flags are format 1.1, the file says 1.0");
+    } else if ((r.flags & kJointWithinReach) && o.view.file.header->version_minor < 2) {
+      p = &o.refuse_in(kSectionJoints).add("joint ").add(j);
+      p->add(": the within-reach flag is format 1.2, the file says 1.");
+      p->add(uint32_t{o.view.file.header->version_minor});
+    } else if ((r.flags & kJointWithinReach) &&
+               (j == kHipCenter || (r.flags & kJointSidesByChain))) {
+      p = &o.refuse_in(kSectionJoints).add("joint ").add(j);
+      p->add(": the within-reach flag needs a parent and no sides by chain");
     } else if ((r.flags & kJointSidesByChain) && !sides_by_chain_sane(joints, j)) {
       p = &o.refuse_in(kSectionJoints).add("joint ").add(j);
       p->add(

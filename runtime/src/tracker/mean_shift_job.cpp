@@ -14,7 +14,8 @@ struct Ball {
 };
 
 // The votes one search reads: a joint's list, or a pair's two lists read one after the other
-// (no copy); for a pair's second mode only the votes farther than `apart` from `away`.
+// (no copy); for a pair's second mode only the votes farther than `apart` from `away`; for a
+// joint within its parent's reach only the votes at most `reach` from `from`.
 struct Pool {
   const Vote* list[2];
   uint32_t count[2];
@@ -22,14 +23,23 @@ struct Pool {
   bool excluding;
   Vec3Mm away;
   int32_t apart;  // 2 * radius
+  bool reaching = false;
+  Vec3Mm from = {0, 0, 0};
+  int32_t reach = 0;  // bone_max_mm + bandwidth_mm <= 3000
 };
 
-// Farther than `apart` from `away` (a vote a pair's second search may read). Outside the
-// cube surely; inside it every |d| <= 2000, so the squares fit int32.
-bool outside(const Pool& p, const Vote& v) {
-  const int32_t dx = v.x - p.away.x, dy = v.y - p.away.y, dz = v.z - p.away.z, a = p.apart;
+// Farther than `a` from `c`. Outside the cube surely; inside it every |d| <= 3000, so the
+// squares fit int32.
+bool outside(const Vec3Mm& c, int32_t a, const Vote& v) {
+  const int32_t dx = v.x - c.x, dy = v.y - c.y, dz = v.z - c.z;
   if (dx > a || dx < -a || dy > a || dy < -a || dz > a || dz < -a) return true;
   return dx * dx + dy * dy + dz * dz > a * a;
+}
+
+// A vote the search may read (the pool's filters; none for most joints).
+bool admitted(const Pool& p, const Vote& v) {
+  if (p.excluding && !outside(p.away, p.apart, v)) return false;
+  return !p.reaching || !outside(p.from, p.reach, v);
 }
 
 void add(Ball& b, const Vote& v) {
@@ -39,7 +49,7 @@ void add(Ball& b, const Vote& v) {
   b.z += int64_t{v.weight} * v.z;
 }
 
-template <bool kExcluding>
+template <bool kFiltered>
 void gather_list(const Pool& p, const Vote* votes, uint32_t count, const Vec3Mm& at, Ball& b) {
   const int32_t r = p.radius, r2 = p.radius * p.radius;
   for (uint32_t i = 0; i < count; ++i) {
@@ -48,7 +58,7 @@ void gather_list(const Pool& p, const Vote* votes, uint32_t count, const Vec3Mm&
     // Each |d| <= 1000 once inside the cube, so the squares fit int32.
     if (dx > r || dx < -r || dy > r || dy < -r || dz > r || dz < -r) continue;
     if (dx * dx + dy * dy + dz * dz > r2) continue;
-    if (kExcluding && !outside(p, v)) continue;
+    if (kFiltered && !admitted(p, v)) continue;
     add(b, v);
   }
 }
@@ -56,7 +66,7 @@ void gather_list(const Pool& p, const Vote* votes, uint32_t count, const Vec3Mm&
 Ball gather(const Pool& p, const Vec3Mm& at) {
   Ball b;
   for (uint32_t l = 0; l < 2; ++l) {
-    if (p.excluding) {
+    if (p.excluding || p.reaching) {
       gather_list<true>(p, p.list[l], p.count[l], at, b);
     } else {
       gather_list<false>(p, p.list[l], p.count[l], at, b);
@@ -134,7 +144,7 @@ Mode find_mode(const Pool& p, uint32_t iterations, const Vec3Mm* const* hints, u
   for (uint32_t l = 0; l < 2; ++l) {
     for (uint32_t i = 0; i < p.count[l]; ++i) {
       const Vote& v = p.list[l][i];
-      if (p.excluding && !outside(p, v)) continue;
+      if (!admitted(p, v)) continue;
       add(all, v);
       if (!heaviest || v.weight > heaviest->weight) heaviest = &v;
     }
@@ -159,12 +169,23 @@ Mode find_mode(const Pool& p, uint32_t iterations, const Vec3Mm* const* hints, u
 
 JointMode single(const MeanShiftJob& j, uint32_t joint) {
   const uint32_t count = j.lists[joint].count < j.capacity ? j.lists[joint].count : j.capacity;
-  const Pool p = {{j.votes.data + joint * j.capacity, nullptr},
-                  {count, 0},
-                  j.joints[joint].bandwidth_mm,
-                  false,
-                  {0, 0, 0},
-                  0};
+  const TrackerJoint& r = j.joints[joint];
+  Pool p = {{j.votes.data + joint * j.capacity, nullptr},
+            {count, 0},
+            r.bandwidth_mm,
+            false,
+            {0, 0, 0},
+            0};
+  // Within the parent's reach: only the votes a bone's length (and a kernel) from the parent
+  // as placed this frame (parents precede children); a parent without votes bounds nothing.
+  if (r.flags & kJointWithinReach) {
+    const JointMode& parent = j.modes[static_cast<size_t>(r.parent)];
+    if (parent.confidence_q15 > 0) {
+      p.reaching = true;
+      p.from = parent.position;
+      p.reach = int32_t{r.bone_max_mm} + r.bandwidth_mm;
+    }
+  }
   const uint32_t hinted = (j.hinted >> joint) & 1u;
   const Vec3Mm* hint = hinted ? &j.hints[joint] : nullptr;
   const Mode m = find_mode(p, j.iterations, &hint, hinted);

@@ -20,6 +20,10 @@
 // when a parent has no votes). Each mode's confidence is its ball's weight over half the
 // pair's (a leg's share), at most 1; without a second mode (one leg seen) the other joint
 // has none (confidence 0).
+//
+// A joint flagged kJointWithinReach (the elbows, wrists and hands) reads only its votes within
+// bone_max_mm + bandwidth_mm of its parent's mode this frame, when the parent has one: the
+// seeds, the climb and the confidence all come from those votes.
 #pragma once
 
 #include <stdint.h>

@@ -18,7 +18,7 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
 // "PUPPETTK".
 constexpr uint8_t kMagic[8] = {'P', 'U', 'P', 'P', 'E', 'T', 'T', 'K'};
 constexpr uint16_t kFormatMajor = 1;
-constexpr uint16_t kFormatMinor = 1;  // 1.1: joint flags (a 1.0 file has none)
+constexpr uint16_t kFormatMinor = 2;  // 1.1: joint flags; 1.2: kJointWithinReach
 
 constexpr uint32_t kMaxFileBytes = 1u << 24;  // 16 MiB (the goal is 8 MB)
 constexpr uint16_t kMaxSections = 16;
@@ -85,6 +85,12 @@ static_assert(sizeof(TrackerSettings) == 64, "tracker settings layout");
 // equal. Two legs look alike to the forest, which often puts a pixel of one on the other,
 // while the offset it votes to the nearest knee is right.
 constexpr uint16_t kJointSidesByChain = 1u << 0;
+// kJointWithinReach (format 1.2): the joint's mode is sought only among its votes within
+// bone_max_mm + bandwidth_mm of its parent as placed this frame (when the parent has votes).
+// A raised wrist's few votes would otherwise lose to those of the pixels that, in training,
+// lay beside a hanging hand (a thigh's) and go on voting for one; the elbow they hang from
+// is placed well. Not on HipCenter, nor with kJointSidesByChain.
+constexpr uint16_t kJointWithinReach = 1u << 1;
 struct TrackerJoint {
   int16_t parent;         // the Kinect v1 tree: -1 for HipCenter, else the parent joint
   int16_t mirror;         // the left/right counterpart (a midline joint: itself)

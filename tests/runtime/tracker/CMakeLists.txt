@@ -12,7 +12,7 @@ target_include_directories(puppet_tracker_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE
 # The writer before the runtime's objects (in puppet_tiny_model), which resolve its calls.
 target_link_libraries(puppet_tracker_fixtures PUBLIC puppet_tracker_file puppet_tiny_model
                                               Catch2::Catch2 PRIVATE puppet_desktop_options)
-foreach(part open damage input scene skeleton legs api)
+foreach(part open damage input scene skeleton legs reach api)
   puppet_add_test(test_runtime_tracker_${part} SOURCES test_tracker_${part}.cpp
                   LIBS puppet_tracker_fixtures)
 endforeach()

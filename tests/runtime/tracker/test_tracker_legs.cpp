@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "mode_checks.h"
 #include "tracker/mean_shift_job.h"
 #include "tracker/skeleton_job.h"
 #include "tracker_fixtures.h"
@@ -17,15 +18,6 @@ using rt::Vec3Mm;
 using rtk::JointMode;
 
 namespace {
-
-// Mean shift's modes as a test checks them.
-void check(const VoteLists& v, int j, int x, int y, int z, int confidence) {
-  INFO("joint " << j);
-  CHECK(v.modes[j].position.x == x);
-  CHECK(v.modes[j].position.y == y);
-  CHECK(v.modes[j].position.z == z);
-  CHECK(v.modes[j].confidence_q15 == confidence);
-}
 
 void unflag(VoteLists* v) {
   for (rtk::TrackerJoint& j : v->joints) j.flags = 0;
@@ -49,21 +41,21 @@ TEST_CASE("the knees come from both legs' votes, their sides from the hips") {
   v.add(rtk::kAnkleLeft, 10, -100, -880, 2000, 10);
   v.add(rtk::kAnkleLeft, 10, 100, -880, 2000, 10);
   v.run();
-  check(v, rtk::kHipLeft, -90, -60, 2000, 32768);  // the hips keep their own votes
-  check(v, rtk::kHipRight, 90, -60, 2000, 32768);
+  check_mode(v, rtk::kHipLeft, -90, -60, 2000, 32768);  // the hips keep their own votes
+  check_mode(v, rtk::kHipRight, 90, -60, 2000, 32768);
   // The knees' 35 votes together: their mean (x 14) has none within 65 mm; the heaviest,
   // the first of equals (KneeLeft's list is read first), climbs to x 100 with 200 of the
   // 350. Farther than 130 mm from it: the 15 at x -100 (200 away). x 100 is 10 mm across from
   // HipRight and 190 from HipLeft, so it is KneeRight's. Confidence: each mode's weight
   // over half the pair's, at most 1: 200 / 175 -> 1; 150 / 175 * 32768 = 28086.9.
-  check(v, rtk::kKneeLeft, -100, -480, 2000, 28087);
-  check(v, rtk::kKneeRight, 100, -480, 2000, 32768);
+  check_mode(v, rtk::kKneeLeft, -100, -480, 2000, 28087);
+  check_mode(v, rtk::kKneeRight, 100, -480, 2000, 32768);
   // The ankles by the knees just placed: the first mode (x -100, the first heaviest vote)
   // lies under KneeLeft. Each holds half the pair's weight: confidence 1.
-  check(v, rtk::kAnkleLeft, -100, -880, 2000, 32768);
-  check(v, rtk::kAnkleRight, 100, -880, 2000, 32768);
-  check(v, rtk::kFootLeft, 0, 0, 0, 0);  // no votes
-  check(v, rtk::kFootRight, 0, 0, 0, 0);
+  check_mode(v, rtk::kAnkleLeft, -100, -880, 2000, 32768);
+  check_mode(v, rtk::kAnkleRight, 100, -880, 2000, 32768);
+  check_mode(v, rtk::kFootLeft, 0, 0, 0, 0);  // no votes
+  check_mode(v, rtk::kFootRight, 0, 0, 0, 0);
 
   // Without the flags each joint keeps its own votes: the knees on the wrong legs, and one
   // ankle (AnkleLeft's list holds both; the heaviest's half wins, 0.5), the other none.
@@ -73,10 +65,10 @@ TEST_CASE("the knees come from both legs' votes, their sides from the hips") {
   own.add(rtk::kAnkleLeft, 10, 100, -880, 2000, 10);
   unflag(&own);
   own.run();
-  check(own, rtk::kKneeLeft, 100, -480, 2000, 32768);
-  check(own, rtk::kKneeRight, -100, -480, 2000, 32768);
-  check(own, rtk::kAnkleLeft, -100, -880, 2000, 16384);  // the mean (x 0) finds nothing
-  check(own, rtk::kAnkleRight, 0, 0, 0, 0);
+  check_mode(own, rtk::kKneeLeft, 100, -480, 2000, 32768);
+  check_mode(own, rtk::kKneeRight, -100, -480, 2000, 32768);
+  check_mode(own, rtk::kAnkleLeft, -100, -880, 2000, 16384);  // the mean (x 0) finds nothing
+  check_mode(own, rtk::kAnkleRight, 0, 0, 0, 0);
 }
 
 TEST_CASE("one leg seen: its votes go to the side of the nearer hip, the other has none") {
@@ -86,8 +78,8 @@ TEST_CASE("one leg seen: its votes go to the side of the nearer hip, the other h
   // The left leg hidden; the right knee's votes, in KneeLeft's list.
   v.add(rtk::kKneeLeft, 20, 100, -480, 2000, 10);
   v.run();
-  check(v, rtk::kKneeRight, 100, -480, 2000, 32768);
-  check(v, rtk::kKneeLeft, 0, 0, 0, 0);
+  check_mode(v, rtk::kKneeRight, 100, -480, 2000, 32768);
+  check_mode(v, rtk::kKneeLeft, 0, 0, 0, 0);
   // The skeleton step: the right knee tracked, the left one not (at its parent, the hip).
   Skeleton s;
   const puppet_user_frame u = s.step(v.modes);
@@ -101,8 +93,8 @@ TEST_CASE("a hip without votes decides nothing: the first mode is the left side'
   hips_and_crossed_knees(&v);
   v.lists[rtk::kHipRight].count = 0;
   v.run();
-  check(v, rtk::kKneeLeft, 100, -480, 2000, 32768);
-  check(v, rtk::kKneeRight, -100, -480, 2000, 28087);
+  check_mode(v, rtk::kKneeLeft, 100, -480, 2000, 32768);
+  check_mode(v, rtk::kKneeRight, -100, -480, 2000, 28087);
 }
 
 TEST_CASE("a pair's weight past 2^32 is halved before dividing, not wrapped") {

@@ -44,9 +44,9 @@ TEST_CASE("the hand-built tracker opens and its summary says what it holds") {
   REQUIRE(status == PUPPET_OK);
   CHECK(std::string(info.message) == "ok");
   CHECK(info.format_major == 1);
-  CHECK(info.format_minor == 1);
+  CHECK(info.format_minor == 2);
   CHECK(info.runtime_major == 1);
-  CHECK(info.runtime_minor == 1);
+  CHECK(info.runtime_minor == 2);
   CHECK(info.file_bytes == bytes.size());
   CHECK(info.trees == 1);
   CHECK(info.parts == 21);
@@ -82,14 +82,14 @@ TEST_CASE("a tracker of another format version is refused, naming both versions"
   puppet_tracker_info info = info_of(bytes, &status);
   CHECK(status == PUPPET_ERROR_VERSION);
   CHECK(std::string(info.message) ==
-        "the tracker is format 2.0; this runtime reads format 1.0 to 1.1");
+        "the tracker is format 2.0; this runtime reads format 1.0 to 1.2");
   CHECK(info.format_major == 2);
   bytes[8] = 1;
-  bytes[10] = 2;
+  bytes[10] = 3;
   info = info_of(bytes, &status);
   CHECK(status == PUPPET_ERROR_VERSION);
   CHECK(std::string(info.message) ==
-        "the tracker is format 1.2; this runtime reads format 1.0 to 1.1");
+        "the tracker is format 1.3; this runtime reads format 1.0 to 1.2");
 }
 
 TEST_CASE("a format 1.0 tracker opens, without joint flags") {
@@ -102,12 +102,29 @@ TEST_CASE("a format 1.0 tracker opens, without joint flags") {
   puppet_tracker_info info = info_of(bytes, &status);
   CHECK(status == PUPPET_OK);
   CHECK(info.format_minor == 0);
-  bytes = bytes_of(hand_tracker());  // the legs flagged, as the defaults have them
+  bytes = bytes_of(hand_tracker());  // legs and arms flagged, as the defaults have them
   bytes[10] = 0;
   info = info_of(bytes, &status);
   CHECK(status == PUPPET_ERROR_SECTION_CONTENT);
   CHECK(std::string(info.message) ==
-        "section 2 (joints): joint 13: joint flags are format 1.1, the file says 1.0");
+        "section 2 (joints): joint 5: joint flags are format 1.1, the file says 1.0");
+}
+
+TEST_CASE("a format 1.1 tracker opens with the legs' flag, not with the arms' reach") {
+  TrackerContents c = hand_tracker();
+  for (rtk::TrackerJoint& j : c.joints) j.flags &= ~rtk::kJointWithinReach;
+  ModelBytes bytes = bytes_of(c);
+  bytes[10] = 1;
+  puppet_status status;
+  puppet_tracker_info info = info_of(bytes, &status);
+  CHECK(status == PUPPET_OK);
+  CHECK(info.format_minor == 1);
+  bytes = bytes_of(hand_tracker());
+  bytes[10] = 1;
+  info = info_of(bytes, &status);
+  CHECK(status == PUPPET_ERROR_SECTION_CONTENT);
+  CHECK(std::string(info.message) ==
+        "section 2 (joints): joint 5: the within-reach flag is format 1.2, the file says 1.1");
 }
 
 TEST_CASE("a puppet model is not a tracker, nor is a tracker a model") {
@@ -178,7 +195,7 @@ TEST_CASE("every kind of wrong record is refused with what and where") {
        "(HipCenter: 0 and 0)"},
       {"a step limit of 0", [](TrackerContents& c) { c.joints[2].max_step_mm = 0; },
        "section 2 (joints): joint 2: max_step_mm 0, an unknown flag or a reserved field not 0"},
-      {"an unknown joint flag", [](TrackerContents& c) { c.joints[3].flags = 2; },
+      {"an unknown joint flag", [](TrackerContents& c) { c.joints[3].flags = 4; },
        "section 2 (joints): joint 3: max_step_mm 0, an unknown flag or a reserved field not 0"},
       {"no trees", [](TrackerContents& c) { c.trees.clear(); },
        "the tracker needs section 3 (trees) with 1 to 8 records"},
@@ -243,6 +260,24 @@ TEST_CASE("sides by chain only on a pair that can take it") {
                                            ": sides by chain needs a mirror with the flag and "
                                            "the same bandwidth, and a parent off the midline");
   }
+}
+
+TEST_CASE("within reach only on a joint with a parent and without sides by chain") {
+  CHECK(content_refusal([](TrackerContents& c) { c.joints[0].flags = rtk::kJointWithinReach; }) ==
+        "section 2 (joints): joint 0: the within-reach flag needs a parent and no sides by "
+        "chain");
+  CHECK(content_refusal([](TrackerContents& c) {
+          c.joints[13].flags |= rtk::kJointWithinReach;
+          c.joints[17].flags |= rtk::kJointWithinReach;
+        }) ==
+        "section 2 (joints): joint 13: the within-reach flag needs a parent and no sides "
+        "by chain");
+  // The head (a midline joint with a parent) may take it.
+  TrackerContents head = hand_tracker();
+  head.joints[3].flags = rtk::kJointWithinReach;
+  puppet_status status;
+  info_of(bytes_of(head), &status);
+  CHECK(status == PUPPET_OK);
 }
 
 TEST_CASE("a tree deeper than max_tree_depth is refused, one as deep opens") {

@@ -119,6 +119,54 @@ std::array<std::uint8_t, 3> part_colour(int part) {
   return {kColours[part][0], kColours[part][1], kColours[part][2]};
 }
 
+std::uint32_t parts_voting_for(int joint) {
+  const auto bits = [](std::initializer_list<int> parts) {
+    std::uint32_t m = 0;
+    for (int p : parts) m |= 1u << p;
+    return m;
+  };
+  switch (joint) {
+    case kv1::HipCenter:
+      return bits({kTorsoLowerLeft, kTorsoLowerRight, kHipLeft, kHipRight});
+    case kv1::Spine:
+      return bits({kTorsoLowerLeft, kTorsoLowerRight, kTorsoUpperLeft, kTorsoUpperRight});
+    case kv1::ShoulderCenter:
+      return bits({kHead, kTorsoUpperLeft, kTorsoUpperRight, kShoulderLeft, kShoulderRight});
+    case kv1::Head:
+      return bits({kHead});
+    case kv1::ShoulderLeft:
+      return bits({kShoulderLeft, kUpperArmLeft, kTorsoUpperLeft});
+    case kv1::ElbowLeft:
+      return bits({kUpperArmLeft, kForearmLeft});
+    case kv1::WristLeft:
+    case kv1::HandLeft:
+      return bits({kForearmLeft, kHandLeft});
+    case kv1::ShoulderRight:
+      return bits({kShoulderRight, kUpperArmRight, kTorsoUpperRight});
+    case kv1::ElbowRight:
+      return bits({kUpperArmRight, kForearmRight});
+    case kv1::WristRight:
+    case kv1::HandRight:
+      return bits({kForearmRight, kHandRight});
+    case kv1::HipLeft:
+      return bits({kHipLeft, kThighLeft, kTorsoLowerLeft});
+    case kv1::KneeLeft:
+      return bits({kThighLeft, kShinLeft});
+    case kv1::AnkleLeft:
+    case kv1::FootLeft:
+      return bits({kShinLeft, kFootLeft});
+    case kv1::HipRight:
+      return bits({kHipRight, kThighRight, kTorsoLowerRight});
+    case kv1::KneeRight:
+      return bits({kThighRight, kShinRight});
+    case kv1::AnkleRight:
+    case kv1::FootRight:
+      return bits({kShinRight, kFootRight});
+    default:
+      return 0;
+  }
+}
+
 BodyPart label_point(const Vec3& point, const Joints& joints) {
   double best = std::numeric_limits<double>::infinity();
   const Bone* nearest = &kBones[0];

@@ -52,6 +52,11 @@ std::array<std::uint8_t, 3> part_colour(int part);
 // The part's left/right counterpart (a midline part: itself).
 int mirrored_part(int part);
 
+// The parts whose pixels may vote for a joint (bit p: part p): the bones that end at it or
+// lie on its side of the body's middle, so that, say, a thigh pixel next to a hanging hand
+// never learns to vote for the hand (and goes on voting for it when the hand is raised).
+std::uint32_t parts_voting_for(int joint);
+
 // The part of a surface point of the person whose skeleton is `joints`.
 BodyPart label_point(const formats::Vec3& point_mm, const Joints& joints);
 

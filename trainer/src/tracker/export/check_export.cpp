@@ -37,6 +37,10 @@ PredictOptions predict_options_of(const TrackerContents& c) {
   p.legs_by_chain = true;
   for (std::size_t j = 0; j < 20; ++j) {
     p.bandwidth_mm[j] = c.joints[j].bandwidth_mm;
+    if (c.joints[j].flags & rtk::kJointWithinReach) {
+      p.within_reach |= 1u << j;
+      p.reach_mm[j] = c.joints[j].bone_max_mm + c.joints[j].bandwidth_mm;
+    }
     const bool leg = (kLegsByChain >> j) & 1u;
     if (leg && (c.joints[j].flags & rtk::kJointSidesByChain) == 0) p.legs_by_chain = false;
   }

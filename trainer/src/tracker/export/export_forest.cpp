@@ -48,6 +48,7 @@ void apply_runtime(rtk::TrackerSettings& s, std::vector<rtk::TrackerJoint>& join
     if (r.bandwidth_mm > 0)
       j.bandwidth_mm = static_cast<std::uint16_t>(std::lround(r.bandwidth_mm));
     if (!r.legs_by_chain) j.flags &= static_cast<std::uint16_t>(~rtk::kJointSidesByChain);
+    if (!r.arms_within_reach) j.flags &= static_cast<std::uint16_t>(~rtk::kJointWithinReach);
   }
 }
 

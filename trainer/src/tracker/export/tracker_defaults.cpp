@@ -81,13 +81,17 @@ std::vector<rtk::TrackerJoint> default_tracker_joints() {
     // s01-s04, s07-s08) the knees came within 10 cm in 0.29 of frames by their own votes and
     // 0.91 so; the arms keep their own (elbows 0.83 by their own votes, 0.73 by the chain).
     const bool leg = j == 13 || j == 14 || j == 15 || j == 17 || j == 18 || j == 19;
+    // The arms' joints below the shoulders within their parents' reach (kJointWithinReach;
+    // docs/tracker.md has the figures).
+    const bool arm = j == 5 || j == 6 || j == 7 || j == 9 || j == 10 || j == 11;
     joints[j] = {d.parent,
                  d.mirror,
                  d.bandwidth,
                  d.bone_min,
                  d.bone_max,
                  d.max_step,
-                 static_cast<std::uint16_t>(leg ? rtk::kJointSidesByChain : 0),
+                 static_cast<std::uint16_t>(leg ? rtk::kJointSidesByChain
+                                                : (arm ? rtk::kJointWithinReach : 0)),
                  0};
   }
   return joints;

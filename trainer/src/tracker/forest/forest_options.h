@@ -29,6 +29,8 @@ struct ForestOptions {
   // twice the bandwidth of it.
   std::array<double, 20> vote_radius_mm{};  // 0: the default of the joint's kind
   double vote_bandwidth_mm = 60;
+  // Only the pixels of the parts that may vote for a joint (parts_voting_for) learn to.
+  bool votes_from_own_parts = false;
   double min_vote_weight = 0.05;
   int max_votes_per_leaf = 8;
 };

@@ -137,12 +137,16 @@ ForestPrediction predict_forest(const ForestD& forest, const std::vector<std::ui
         static_cast<std::uint8_t>(std::max_element(parts.begin(), parts.end()) - parts.begin()));
   }
   std::array<std::vector<VoteD>, 20> votes;
-  std::array<double, 20> bandwidth{};
+  JointModeOptions modes;
   for (std::size_t j = 0; j < 20; ++j) {
     votes[j] = std::move(lists[j].votes);
-    bandwidth[j] = o.bandwidth_mm[j] > 0 ? o.bandwidth_mm[j] : 80;
+    modes.bandwidth_mm[j] = o.bandwidth_mm[j] > 0 ? o.bandwidth_mm[j] : 80;
   }
-  out.joints = joint_modes(votes, bandwidth, o.iterations, o.legs_by_chain ? kLegsByChain : 0);
+  modes.iterations = o.iterations;
+  modes.by_chain = o.legs_by_chain ? kLegsByChain : 0;
+  modes.within_reach = o.within_reach;
+  modes.reach_mm = o.reach_mm;
+  out.joints = joint_modes(votes, modes);
   return out;
 }
 

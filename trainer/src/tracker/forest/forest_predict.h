@@ -26,6 +26,9 @@ struct PredictOptions {
   int iterations = 8;                     // mean_shift_iterations
   int vote_capacity = 512;                // per joint; 0: every vote kept
   bool legs_by_chain = true;              // the knees, ankles and feet by the chain
+  // Bit j: the runtime's kJointWithinReach; reach_mm[j]: its bone_max_mm + bandwidth_mm.
+  std::uint32_t within_reach = 0;
+  std::array<double, 20> reach_mm{};
 };
 
 struct ForestPrediction {

@@ -13,13 +13,17 @@ double squared(const Vec3& a) {
 }
 
 // The votes one search reads: one list or a pair's two read one after the other; for a
-// pair's second mode only those farther than `apart` from `away`.
+// pair's second mode only those farther than `apart` from `away`; within a parent's reach
+// only those at most `reach` from `from`.
 struct Pool {
   const std::vector<VoteD>* lists[2] = {nullptr, nullptr};
   double radius = 0;
   bool excluding = false;
   Vec3 away;
   double apart = 0;
+  bool reaching = false;
+  Vec3 from;
+  double reach = 0;
 
   template <typename F>
   void each(const F& f) const {
@@ -27,6 +31,7 @@ struct Pool {
       if (!l) continue;
       for (const VoteD& v : *l) {
         if (excluding && !(squared(v.at - away) > apart * apart)) continue;
+        if (reaching && squared(v.at - from) > reach * reach) continue;
         f(v);
       }
     }
@@ -145,19 +150,30 @@ const JointTree& kinect_joint_tree() {
 }
 
 std::array<JointEstimate, 20> joint_modes(const std::array<std::vector<VoteD>, 20>& votes,
-                                          const std::array<double, 20>& bandwidth_mm,
-                                          int iterations, std::uint32_t by_chain) {
+                                          const JointModeOptions& o) {
+  const std::uint32_t by_chain = o.by_chain;
+  const auto& bandwidth_mm = o.bandwidth_mm;
+  const int iterations = o.iterations;
   std::array<JointEstimate, 20> out{};
+  const JointTree& tree = kinect_joint_tree();
+  // In joint order: a parent is placed before its children.
   for (std::size_t j = 0; j < 20; ++j) {
     if ((by_chain >> j) & 1u) continue;
     Pool p;
     p.lists[0] = &votes[j];
     p.radius = bandwidth_mm[j];
+    if (((o.within_reach >> j) & 1u) && tree.parent[j] >= 0) {
+      const JointEstimate& parent = out[static_cast<std::size_t>(tree.parent[j])];
+      if (parent.voted) {
+        p.reaching = true;
+        p.from = parent.position_mm;
+        p.reach = o.reach_mm[j];
+      }
+    }
     const Mode m = find_mode(p, iterations);
     out[j] = estimate(m, m.total, 1);
   }
   // The pairs after the joints on their own, in joint order: their parents come first.
-  const JointTree& tree = kinect_joint_tree();
   for (std::size_t j = 0; j < 20; ++j) {
     const auto m = static_cast<std::size_t>(tree.mirror[j]);
     if (((by_chain >> j) & 1u) && j < m) place_pair(votes, bandwidth_mm[j], iterations, j, m, out);

@@ -7,7 +7,8 @@
 // bandwidth (each axis) of a mode already reached not climbed; the mode whose ball holds the
 // most weight wins, the earlier seed on a tie. The legs' pairs by the chain the same way:
 // the densest mode of both lists read as one, then of the votes farther than twice the
-// bandwidth from it; the sides by the parents placed this frame.
+// bandwidth from it; the sides by the parents placed this frame. A joint within its parent's
+// reach reads only the votes that near the parent.
 #pragma once
 
 #include <array>
@@ -39,10 +40,24 @@ const JointTree& kinect_joint_tree();
 constexpr std::uint32_t kLegsByChain =
     (1u << 13) | (1u << 14) | (1u << 15) | (1u << 17) | (1u << 18) | (1u << 19);
 
-// votes[j]: joint j's votes in arrival order; bandwidth_mm[j] > 0; bit j of `by_chain`: j is
-// placed with its mirror (both bits set, the same bandwidth, parents off the midline).
+// The elbows, wrists and hands (the runtime's kJointWithinReach on the default joints).
+constexpr std::uint32_t kArmsWithinReach =
+    (1u << 5) | (1u << 6) | (1u << 7) | (1u << 9) | (1u << 10) | (1u << 11);
+
+struct JointModeOptions {
+  std::array<double, 20> bandwidth_mm{};  // > 0
+  int iterations = 8;
+  // Bit j: j is placed with its mirror (both bits set, the same bandwidth, parents off the
+  // midline).
+  std::uint32_t by_chain = 0;
+  // Bit j: j's mode only from its votes within reach_mm[j] of its parent as placed (when the
+  // parent has votes): the runtime's bone_max_mm + bandwidth_mm.
+  std::uint32_t within_reach = 0;
+  std::array<double, 20> reach_mm{};
+};
+
+// votes[j]: joint j's votes in arrival order.
 std::array<JointEstimate, 20> joint_modes(const std::array<std::vector<VoteD>, 20>& votes,
-                                          const std::array<double, 20>& bandwidth_mm,
-                                          int iterations, std::uint32_t by_chain);
+                                          const JointModeOptions& options);
 
 }  // namespace puppet::trainer::tracker

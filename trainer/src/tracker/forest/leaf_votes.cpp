@@ -53,10 +53,11 @@ LeafD make_leaf(const TrainingSet& set, const std::uint32_t* samples, std::size_
   std::vector<Vec3> offsets;
   for (int j = 0; j < 20; ++j) {
     const double radius = o.vote_radius_mm[static_cast<std::size_t>(j)];
+    const std::uint32_t voters = o.votes_from_own_parts ? parts_voting_for(j) : ~0u;
     offsets.clear();
     for (std::size_t i = 0; i < count; ++i) {
       const TrainingSample& s = set.samples[samples[i]];
-      if (!(set.joints_in_view[s.image] >> j & 1u)) continue;
+      if (!(set.joints_in_view[s.image] >> j & 1u) || !(voters >> s.part & 1u)) continue;
       const Vec3 joint = set.joints[s.image][static_cast<std::size_t>(j)];
       const Vec3 d = joint - Vec3{s.point_mm[0], s.point_mm[1], s.point_mm[2]};
       if (squared(d) <= radius * radius) offsets.push_back(d);

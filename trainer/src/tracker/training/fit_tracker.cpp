@@ -46,6 +46,7 @@ ForestOptions forest_options(const formats::TrackerRecipe& r) {
   o.vote_bandwidth_mm = r.votes.bandwidth_mm;
   o.min_vote_weight = r.votes.min_weight;
   o.max_votes_per_leaf = r.votes.max_per_leaf;
+  o.votes_from_own_parts = r.votes.from_own_parts;
   return o;
 }
 
