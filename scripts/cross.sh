@@ -18,13 +18,32 @@
 # Outputs in out/cross/; builds in build-cross/<target>/; the host is build/ (scripts/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Each part's wall time, for the table at the end (CI's budget is the sum of all parts).
+times=()
+part="" part_start=$SECONDS
+end_part() {
+  if [ -n "$part" ]; then times+=("$(printf '%6d s  %s' $((SECONDS - part_start)) "$part")"); fi
+  part=""
+}
+step() {
+  end_part
+  part=$* part_start=$SECONDS
+  printf '\n== cross (%d s): %s\n' "$SECONDS" "$*"
+}
+# The comparison's own line in a build's ctest log ("hash 0x...: the same as the host's"), or
+# nothing: a missing line fails the run at the end, named.
+same_as_host() {
+  grep -ho "hash 0x$2: the same as the host" "$1"/Testing/Temporary/LastTest.log | head -n 1 || true
+}
+
+step "setup: the cross toolchains and emulators (scripts/setup.sh --cross)"
 scripts/setup.sh --cross
 jobs=$(nproc)
 host=build
-scripts/build.sh  # nothing to do after scripts/test.sh
+step "host build (scripts/build.sh: nothing to do after scripts/test.sh)"
+scripts/build.sh
 out=out/cross
 rm -rf "$out" && mkdir -p "$out"
-step() { printf '\n== cross (%d s): %s\n' "$SECONDS" "$*"; }
 
 step "host: the sample model and a clip of the held-out performer"
 "$host/bin/puppet-make-sample" "$out/sample" >/dev/null
@@ -55,7 +74,7 @@ fi
 
 declare -A result tresult
 for target in aarch64-linux-gnu arm-linux-gnueabihf cortex-m4f cortex-m0; do
-  step "$target"
+  step "$target: build, tests and fingerprints"
   dir=build-cross/$target
   cmake -S . -B "$dir" -DCMAKE_TOOLCHAIN_FILE="toolchains/$target.cmake" -DCMAKE_BUILD_TYPE=Release \
     -DPUPPET_RUNTIME_ONLY=ON -DPUPPET_FIRMWARE_MODEL="$model" -DPUPPET_FIRMWARE_CLIP="$clip" \
@@ -63,9 +82,9 @@ for target in aarch64-linux-gnu arm-linux-gnueabihf cortex-m4f cortex-m0; do
     "${tracker_flags[@]}" >/dev/null
   cmake --build "$dir" -j"$jobs" >/dev/null
   (cd "$dir" && ctest --output-on-failure -j"$jobs" | tail -n 3)
-  result[$target]="$(grep -ho "hash 0x$hash: the same as the host" "$dir"/Testing/Temporary/LastTest.log | head -n 1)"
+  result[$target]=$(same_as_host "$dir" "$hash")
   if [ ${#tracker_flags[@]} -gt 0 ] && [[ $target == *linux* ]]; then
-    tresult[$target]="$(grep -ho "hash 0x$thash: the same as the host" "$dir"/Testing/Temporary/LastTest.log | head -n 1)"
+    tresult[$target]=$(same_as_host "$dir" "$thash")
   fi
 done
 
@@ -87,14 +106,22 @@ PKG_CONFIG_PATH="$PWD/$out/install-host/lib/pkgconfig" \
   "$out/consumer-pkgconfig"
 "$out/consumer-pkgconfig" "$model" >/dev/null && echo "pkg-config build: runs"
 
-step "every target gave the host's fingerprint 0x$hash"
+end_part
+printf '\n== cross (%d s): the time of each part\n' "$SECONDS"
+printf '%s\n' "${times[@]}"
+printf '%6d s  in all\n' "$SECONDS"
+
+missing=0
+printf "\n== every target gave the host's fingerprint 0x%s\n" "$hash"
 for target in aarch64-linux-gnu arm-linux-gnueabihf cortex-m4f cortex-m0; do
-  printf '  %-22s %s\n' "$target" "${result[$target]}"
+  printf '  %-22s %s\n' "$target" "${result[$target]:-MISSING}"
+  [ -n "${result[$target]:-}" ] || { echo "cross: $target's fingerprint is missing"; missing=1; }
 done
 if [ ${#tracker_flags[@]} -gt 0 ]; then
-  step "the ARM Linux targets gave the host's tracker fingerprint 0x$thash"
+  printf "\n== the ARM Linux targets gave the host's tracker fingerprint 0x%s\n" "$thash"
   for target in aarch64-linux-gnu arm-linux-gnueabihf; do
     printf '  %-22s %s\n' "$target" "${tresult[$target]:-MISSING}"
-    [ -n "${tresult[$target]:-}" ] || { echo "cross: $target's tracker fingerprint is missing"; exit 1; }
+    [ -n "${tresult[$target]:-}" ] || { echo "cross: $target's tracker fingerprint is missing"; missing=1; }
   done
 fi
+exit "$missing"
