@@ -243,6 +243,14 @@ void paired(const MeanShiftJob& j, uint32_t a, uint32_t b) {
       keep += distance_squared(m[1].position, pb.position);
       swap += distance_squared(m[1].position, pa.position);
     }
+    // Where both joints were last frame, too: feet together are a hand's width apart, less
+    // than the knees' noise, while a frame moves them less.
+    if (m[1].confidence_q15 > 0 && ((j.hinted >> a) & 1u) && ((j.hinted >> b) & 1u)) {
+      keep +=
+          distance_squared(m[0].position, j.hints[a]) + distance_squared(m[1].position, j.hints[b]);
+      swap +=
+          distance_squared(m[0].position, j.hints[b]) + distance_squared(m[1].position, j.hints[a]);
+    }
     if (swap < keep) {
       const JointMode t = m[0];
       m[0] = m[1];

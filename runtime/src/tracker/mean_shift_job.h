@@ -16,10 +16,11 @@
 // weighted mean, their heaviest vote, both joints' hints), then the densest mode of the votes
 // farther than twice the bandwidth from it (the same seeds, from those votes). Which mode is
 // which side the leaves do not decide: the assignment with the smaller sum of squared
-// distances of the modes to their parents as placed this frame wins (straight on a tie, or
-// when a parent has no votes). Each mode's confidence is its ball's weight over half the
-// pair's (a leg's share), at most 1; without a second mode (one leg seen) the other joint
-// has none (confidence 0).
+// distances of the modes to their parents as placed this frame, plus (when both joints have
+// a hint and there are two modes) to where the two joints were last frame, wins (straight
+// on a tie, or when a parent has no votes). Each mode's confidence is its ball's weight over half
+// the pair's (a leg's share), at most 1; without a second mode (one leg seen) the other joint has
+// none (confidence 0).
 //
 // A joint flagged kJointWithinReach (the elbows, wrists and hands) reads only its votes within
 // bone_max_mm + bandwidth_mm of its parent's mode this frame, when the parent has one: the

@@ -113,15 +113,21 @@ TEST_CASE("a pair's weight past 2^32 is halved before dividing, not wrapped") {
   CHECK(modes[rtk::kKneeRight].confidence_q15 == 0);  // nothing farther than 130 mm
 }
 
-TEST_CASE("the last-frame test puts a whole leg back when the hips' votes cross") {
+TEST_CASE("the knees' sides weigh where they were last frame beside the hips placed now") {
   VoteLists first;
   hips_and_crossed_knees(&first);
   first.run();
   Skeleton s;
   s.step(first.modes);
   CHECK_FALSE(s.swapped);
-  // The next frame's forest crosses the hips too: the knees follow the hips, so the whole
-  // chain is on the wrong side, and the skeleton step swaps it back whole.
+  // The next frame's forest crosses the hips too. The knees' modes are as in the first frame
+  // (x 100 first, then x -100). By the crossed hips alone (HipLeft at x 90) x 100 would be
+  // KneeLeft's: keep 2 * (10^2 + 420^2), swap 2 * (190^2 + 420^2), 72000 mm^2 apart. Where the
+  // knees were last frame (KneeLeft at x -100) adds 2 * 200^2 = 80000 to keeping: the knees
+  // stay on their sides. The skeleton step's test of the whole leg then leaves it: the hips
+  // crossed cost 2 * 180^2 = 64800 kept, the knees 80000 swapped. The hips stay crossed this
+  // frame (a measured trade: on MSR s09-s10 the hints cut the frames with a side swapped from
+  // 45 to 27 of 3799; docs/tracker.md).
   VoteLists next;
   next.add(rtk::kHipLeft, 10, 90, -60, 2000, 10);
   next.add(rtk::kHipRight, 10, -90, -60, 2000, 10);
@@ -130,12 +136,45 @@ TEST_CASE("the last-frame test puts a whole leg back when the hips' votes cross"
   std::uint32_t hinted = 0;
   for (int j = 0; j < 20; ++j) hinted |= s.state.placed[j] ? 1u << j : 0u;
   next.run(s.state.position, hinted);
-  CHECK(next.modes[rtk::kKneeLeft].position.x == 100);  // by the (crossed) hips
+  CHECK(next.modes[rtk::kKneeLeft].position.x == -100);
+  CHECK(next.modes[rtk::kKneeRight].position.x == 100);
+  const puppet_user_frame u = s.step(next.modes);
+  CHECK_FALSE(s.swapped);
+  CHECK(u.position_mm[rtk::kKneeLeft][0] < 0);
+  CHECK(u.position_mm[rtk::kKneeRight][0] > 0);
+
+  // Without the hints (no last frame) the crossed hips decide: x 100 is KneeLeft's.
+  VoteLists fresh;
+  fresh.add(rtk::kHipLeft, 10, 90, -60, 2000, 10);
+  fresh.add(rtk::kHipRight, 10, -90, -60, 2000, 10);
+  fresh.add(rtk::kKneeLeft, 20, 100, -480, 2000, 10);
+  fresh.add(rtk::kKneeRight, 15, -100, -480, 2000, 10);
+  fresh.run();
+  CHECK(fresh.modes[rtk::kKneeLeft].position.x == 100);
+}
+
+TEST_CASE("the whole leg goes back when the last frame says so clearly") {
+  VoteLists first;
+  hips_and_crossed_knees(&first);
+  first.run();
+  Skeleton s;
+  s.step(first.modes);
+  // The next frame: the hips crossed and only one knee seen (no pair, so no hint weighs in):
+  // its votes at x 100 go to the nearer (crossed) HipLeft. The whole leg's test: the hips
+  // 2 * 180^2 kept against 0 swapped, the knees' pair not usable: the chain swaps back whole.
+  VoteLists next;
+  next.add(rtk::kHipLeft, 10, 90, -60, 2000, 10);
+  next.add(rtk::kHipRight, 10, -90, -60, 2000, 10);
+  next.add(rtk::kKneeLeft, 20, 100, -480, 2000, 10);
+  std::uint32_t hinted = 0;
+  for (int j = 0; j < 20; ++j) hinted |= s.state.placed[j] ? 1u << j : 0u;
+  next.run(s.state.position, hinted);
+  CHECK(next.modes[rtk::kKneeLeft].position.x == 100);
   const puppet_user_frame u = s.step(next.modes);
   CHECK(s.swapped);
   CHECK(u.position_mm[rtk::kHipLeft][0] == -90);
-  CHECK(u.position_mm[rtk::kKneeLeft][0] == -100);
-  CHECK(u.position_mm[rtk::kKneeRight][0] == 100);
+  CHECK(u.position_mm[rtk::kHipRight][0] == 90);
+  CHECK(u.position_mm[rtk::kKneeRight][0] > 0);
 }
 
 namespace {

@@ -138,6 +138,32 @@ TEST_CASE("left and right swapped against the last frame are swapped back") {
   CHECK_FALSE(close.swapped);
 }
 
+TEST_CASE("hands that cross do not carry the shoulders across") {
+  // Arms folded across: the elbows, wrists and hands each where the other side's were, the
+  // shoulders where they were. The arms hang from the shoulders (their joints are sought
+  // within their parents' reach), so the shoulders alone decide, and keep. Tested as a whole
+  // arm, the three crossed pairs (kept: 2 * 460^2 + 2 * 460^2 + 2 * 540^2 = 1429600 mm^2)
+  // outweigh the shoulders (swapped: 2 * 340^2 = 231200, less than half), and the whole arms,
+  // shoulders and all, would swap.
+  Skeleton s;
+  JointMode m[20];
+  pose_modes(m);
+  s.step(m);
+  for (int j = 5; j < 8; ++j) std::swap(m[j].position, m[j + 4].position);
+  const puppet_user_frame u = s.step(m);
+  CHECK_FALSE(s.swapped);
+  CHECK(u.position_mm[rtk::kShoulderLeft][0] == kPose[rtk::kShoulderLeft][0]);
+  CHECK(u.position_mm[rtk::kElbowLeft][0] > 0);  // as the forest put it
+  // Without the flags the whole arm is tested: it swaps.
+  Skeleton whole;
+  for (rtk::TrackerJoint& j : whole.joints) j.flags &= ~rtk::kJointWithinReach;
+  pose_modes(m);
+  whole.step(m);
+  for (int j = 5; j < 8; ++j) std::swap(m[j].position, m[j + 4].position);
+  whole.step(m);
+  CHECK(whole.swapped);
+}
+
 TEST_CASE("a joint off its bone or too fast is an outlier: inferred, pulled back") {
   Skeleton s;
   JointMode m[20];

@@ -7,7 +7,8 @@
 // bandwidth (each axis) of a mode already reached not climbed; the mode whose ball holds the
 // most weight wins, the earlier seed on a tie. The legs' pairs by the chain the same way:
 // the densest mode of both lists read as one, then of the votes farther than twice the
-// bandwidth from it; the sides by the parents placed this frame. A joint within its parent's
+// bandwidth from it; the sides by the parents placed this frame (the runtime also weighs
+// where the pair was last frame, which one frame does not have). A joint within its parent's
 // reach reads only the votes that near the parent.
 #pragma once
 
