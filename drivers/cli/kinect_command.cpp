@@ -1,12 +1,11 @@
 // `puppet-run kinect ...`: list, info, tilt, led, accel, record-depth, snapshot, stream.
 // Reference: docs/drivers/kinect.md ("puppet-run kinect").
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <optional>
 
 #include "command.h"
+#include "interrupt.h"
 #include "io/depth_image.h"
 #include "io/depth_recording.h"
 #include "io/frame_pipeline.h"
@@ -20,11 +19,6 @@
 
 namespace puppet::drivers::cli {
 namespace {
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_interrupt(int) {
-  g_stop = true;
-}
 
 struct StreamOptions {
   std::string file;
@@ -155,16 +149,11 @@ void run_stream(KinectSession& session, const StreamOptions& options,
   }
   attach(*source, pipeline);
 
-  g_stop = false;
-  auto previous = std::signal(SIGINT, on_interrupt);
   io::PipelineResult result;
-  try {
-    result = pipeline.run(options.frames, g_stop);
-  } catch (...) {
-    std::signal(SIGINT, previous);
-    throw;
+  {
+    const InterruptGuard interrupt;
+    result = pipeline.run(options.frames, interrupt.flag());
   }
-  std::signal(SIGINT, previous);
   const auto stats = source->stats();
   source->stop();
   finish();  // keep what was recorded, whether the stream ended well or not

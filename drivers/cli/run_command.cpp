@@ -1,123 +1,82 @@
 // `puppet-run MODEL RECORDING [--out OUT] [--classes FILE.csv] [--osc HOST:PORT] [--realtime]`
-// `[--tracker TRACKER]`: the runtime over a recording (with --tracker: a depth file, tracked
-// first, io/tracker_session.h), each step's output frame fed to every sink asked for
-// (io/motion_sink.h): --out writes the character's motion as BVH, glTF (.gltf, .glb) or CSV
-// by OUT's extension, --classes the class in force per frame, --osc streams each frame as one
-// OSC bundle over UDP (io/osc_sink.h has the addresses). At least one of --out and --osc.
-// Frames are replayed at the model's rate: model frame k (time t0 + k / rate) takes the
-// latest recorded frame at or before its time, as a live sensor's frames reach a runtime
-// that steps at its own rate. With --realtime frame k goes out at k / rate seconds after the
+// and `puppet-run MODEL --depth DEPTH --tracker TRACKER ...` (also spelt `MODEL DEPTH
+// --tracker TRACKER`): the runtime over user frames, each output frame fed to every sink asked
+// for (io/motion_sink.h): --out writes the character's motion as BVH, glTF (.gltf, .glb) or
+// CSV by OUT's extension, --classes the class in force per frame, --osc streams each frame as
+// one OSC bundle over UDP (io/osc_sink.h has the addresses). At least one of --out and --osc.
+//
+// A recording is replayed at the model's rate: model frame k (time t0 + k / rate) takes the
+// latest recorded frame at or before its time, as a live sensor's frames reach a runtime that
+// steps at its own rate. Depth goes through the live loop (live_loop.h): one output frame per
+// depth frame, at the depth's rate. With --realtime frames go out at their times after the
 // first (steady clock), so a renderer sees live speed; without it, as fast as they come.
 // Every sink is opened before the first step (the OSC target resolved, the files' folders
 // checked), so bad arguments fail before any work; the time per frame counts puppet_step
 // alone.
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "character_run.h"
 #include "command.h"
 #include "inputs/inputs.h"
-#include "io/motion_file_sink.h"
-#include "io/osc_sink.h"
+#include "interrupt.h"
 #include "io/tracker_session.h"
-#include "model_file.h"
+#include "live_loop.h"
 #include "runtime_frames.h"
 
 namespace puppet::drivers::cli {
 namespace {
 
 struct RunArgs {
-  std::string model, recording, out, classes, osc, tracker;
+  std::string model, recording, depth, tracker;
+  SinkArgs sinks;
+  double mm_per_count = formats::kMsrMillimetresPerCount;
   bool realtime = false;
 };
 
-// The user frames: the recording as it is, or with --tracker the depth file tracked first
-// (the same frames `puppet-run track` would write).
-formats::Recording user_frames(const RunArgs& a) {
-  if (a.tracker.empty()) return formats::load_user_frames(a.recording);
-  io::TrackerSession tracker(a.tracker);
-  io::DepthFileInput depth(a.recording);
-  return io::track_depth_file(tracker, depth, a.tracker);
-}
-
-void print_summary(const RunArgs& a, const io::OscSink* osc) {
-  if (!a.out.empty()) {
-    std::printf("motion: %s%s%s\n", a.out.c_str(),
-                a.classes.empty() ? "" : ", classes: ", a.classes.c_str());
-  } else if (!a.classes.empty()) {
-    std::printf("classes: %s\n", a.classes.c_str());
-  }
-  if (osc) {
-    std::printf("osc: %s, %llu bundles sent", a.osc.c_str(),
-                static_cast<unsigned long long>(osc->sent()));
-    if (osc->failed() > 0) {
-      std::printf(", %llu refused (nothing listening)",
-                  static_cast<unsigned long long>(osc->failed()));
-    }
-    std::printf("\n");
-  }
-}
-
-int run_model(const RunArgs& a) {
-  // The sinks first: a bad HOST:PORT, an unknown host or format, or a folder that cannot be
-  // written fails here, before the run.
-  std::vector<std::unique_ptr<io::MotionSink>> sinks;
-  io::OscSink* osc = nullptr;
-  if (!a.osc.empty()) {
-    auto sink = std::make_unique<io::OscSink>(a.osc);
-    osc = sink.get();
-    sinks.push_back(std::move(sink));
-  }
-  const ModelFile model(a.model);
-  Character character(model);
-  puppet_instance* p = character.instance();
-  const formats::Skeleton skeleton = character_skeleton(p, puppet_model_name(p));
-  constexpr double kRate = 30;  // models/FORMAT.md: the settings' frame rate (the Kinect's)
-  if (!a.out.empty()) sinks.push_back(std::make_unique<io::MotionFileSink>(a.out, skeleton, kRate));
-  if (!a.classes.empty()) sinks.push_back(std::make_unique<io::ClassesFileSink>(a.classes));
-
-  const formats::Recording recording = user_frames(a);
+int run_recording(const RunArgs& a) {
+  CharacterRun run(a.model, a.sinks);
+  run.open_files(kModelRate);
+  const formats::Recording recording = formats::load_user_frames(a.recording);
   require_kinect_v1(recording, a.recording);
-  std::vector<std::int32_t> rotations(4 * std::size_t{character.joints()});
-  puppet_character_pose pose{};
-  pose.rotations_q30 = rotations.data();
-  pose.joint_capacity = character.joints();
-  const std::vector<std::size_t> order = formats::replay_order(recording, kRate);
-  std::map<int, std::size_t> per_class;
-  std::chrono::duration<double> stepping{0};
+  const std::vector<std::size_t> order = formats::replay_order(recording, kModelRate);
   using Clock = std::chrono::steady_clock;
   const Clock::time_point first = Clock::now();
   for (std::size_t k = 0; k < order.size(); ++k) {
+    const double t = static_cast<double>(k) / kModelRate;
     if (a.realtime) {
       std::this_thread::sleep_until(
-          first + std::chrono::duration_cast<Clock::duration>(
-                      std::chrono::duration<double>(static_cast<double>(k) / kRate)));
+          first + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t)));
     }
-    const puppet_user_frame frame = to_runtime_frame(recording.frames[order[k]]);
-    const auto start = Clock::now();
-    const puppet_status status = puppet_step(p, &frame, &pose);
-    stepping += Clock::now() - start;
-    if (status != PUPPET_OK) throw std::runtime_error(puppet_status_message(status));
-    const io::CharacterFrame out =
-        character_frame(p, skeleton, pose, static_cast<std::uint32_t>(k), kRate);
-    for (const auto& sink : sinks) sink->add(out);
-    ++per_class[pose.class_index];
+    run.step(to_runtime_frame(recording.frames[order[k]]));
+    run.emit(static_cast<std::uint32_t>(k), t);
   }
-  for (const auto& sink : sinks) sink->finish();
-
+  run.finish();
   std::printf("%zu recorded frames -> %zu frames at %.0f fps, %.2f us per frame\n",
-              recording.frames.size(), order.size(), kRate,
-              order.empty() ? 0.0 : 1e6 * stepping.count() / static_cast<double>(order.size()));
-  for (const auto& [c, n] : per_class) {
-    const char* name = c >= 0 ? puppet_class_name(p, static_cast<std::uint32_t>(c)) : nullptr;
-    std::printf("  %-12s %zu frames\n", name ? name : "(no class)", n);
+              recording.frames.size(), order.size(), kModelRate, run.step_us());
+  run.print_summary();
+  return 0;
+}
+
+int run_depth(const RunArgs& a) {
+  CharacterRun run(a.model, a.sinks);
+  io::TrackerSession tracker(a.tracker);
+  io::DepthFileInput depth(a.depth, a.mm_per_count);
+  run.open_files(depth.nominal_fps());
+  LiveOptions options;
+  options.realtime = a.realtime;
+  const InterruptGuard interrupt;
+  const LiveResult r = run_live_loop(depth, tracker, run, options, interrupt.flag());
+  if (r.interrupted) {
+    std::fprintf(stderr, "puppet-run: interrupted after %llu depth frames; outputs written\n",
+                 static_cast<unsigned long long>(r.frames));
   }
-  print_summary(a, osc);
+  print_live_summary(r, depth.nominal_fps(), run);
   return 0;
 }
 
@@ -127,23 +86,39 @@ void add_run(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   app.add_option("model", args->model, "A model file (puppet-train fit -o)");
   app.add_option("recording", args->recording,
-                 "User frames: a recording (.rec, .csv) or a Kinect v1 dataset file");
-  app.add_option("--out", args->out, "The character's motion: .bvh, .gltf, .glb or .csv");
-  app.add_option("--classes", args->classes, "Also write frame,class per frame to this CSV");
-  app.add_option("--osc", args->osc,
+                 "User frames: a recording (.rec, .csv) or a Kinect v1 dataset file "
+                 "(with --tracker: depth, as --depth)");
+  app.add_option("--out", args->sinks.out, "The character's motion: .bvh, .gltf, .glb or .csv");
+  app.add_option("--classes", args->sinks.classes, "Also write frame,class per frame to this CSV");
+  app.add_option("--osc", args->sinks.osc,
                  "Stream each frame as one OSC bundle over UDP to HOST:PORT (docs/cli.md)");
-  app.add_option("--tracker", args->tracker,
-                 "RECORDING is depth (.pdepth, MSR .mat): track it with this tracker file first");
+  app.add_option("--depth", args->depth,
+                 "Depth in place of a recording (.pdepth, MSR .mat), through --tracker");
+  app.add_option("--tracker", args->tracker, "The tracker file that turns depth into a user");
+  app.add_option("--mm-per-count", args->mm_per_count, "MSR depth maps' millimetres per count")
+      ->check(CLI::Range(0.1, 100.0));
   app.add_flag("--realtime", args->realtime,
-               "Send the frames at the model's rate (30 fps), not as fast as they come");
+               "Send the frames at their rate (a recording: the model's 30 fps; depth: its own "
+               "times), not as fast as they come");
   app.callback([args, &exit_code] {
     if (args->model.empty()) return;  // a subcommand ran, or nothing was asked
-    if (args->recording.empty()) throw CLI::RequiredError("puppet-run MODEL RECORDING");
-    if (args->out.empty() && args->osc.empty()) {
+    RunArgs& a = *args;
+    if (!a.depth.empty() && !a.recording.empty()) {
+      throw CLI::ValidationError("puppet-run MODEL", "give RECORDING or --depth DEPTH, not both");
+    }
+    // The older spelling: a depth file in the recording's place, with a tracker.
+    if (!a.tracker.empty() && a.depth.empty()) std::swap(a.depth, a.recording);
+    if (a.depth.empty() && a.recording.empty()) {
+      throw CLI::RequiredError("puppet-run MODEL RECORDING (or --depth DEPTH --tracker TRACKER)");
+    }
+    if (!a.depth.empty() && a.tracker.empty()) {
+      throw CLI::RequiredError("puppet-run MODEL --depth DEPTH: --tracker TRACKER");
+    }
+    if (a.sinks.out.empty() && a.sinks.osc.empty()) {
       throw CLI::RequiredError(
           "puppet-run MODEL RECORDING: --out OUT or --osc HOST:PORT (or both)");
     }
-    exit_code = run_model(*args);
+    exit_code = a.depth.empty() ? run_recording(a) : run_depth(a);
   });
 }
 

@@ -32,6 +32,14 @@ std::size_t DepthFileInput::frame_count() const {
   return msr_ ? msr_->frame_count() : 0;
 }
 
+std::string DepthFileInput::end_reason() const {
+  if (recording_ && recording_->truncated()) {
+    return path_ + ": the recording is cut short at byte " +
+           std::to_string(recording_->truncated_at_byte()) + " (the frames before it were used)";
+  }
+  return "end of " + path_;
+}
+
 bool DepthFileInput::next(TrackerInput& frame) {
   if (msr_) {
     if (next_frame_ >= msr_->frame_count()) return false;
@@ -42,6 +50,7 @@ bool DepthFileInput::next(TrackerInput& frame) {
     frame.flags = PUPPET_DEPTH_BACKGROUND_REMOVED;
     frame.raw_to_mm = nullptr;
     frame.time_s = static_cast<double>(next_frame_) / fps_;
+    frame.dropped_before = 0;
     ++next_frame_;
     return true;
   }
@@ -53,6 +62,7 @@ bool DepthFileInput::next(TrackerInput& frame) {
   frame.format = PUPPET_DEPTH_RAW11;
   frame.flags = 0;
   frame.raw_to_mm = table_.data();
+  frame.dropped_before = raw.dropped_before;
   if (first_time_ < 0) first_time_ = raw.host_time_s;
   frame.time_s = raw.host_time_s - first_time_;
   ++next_frame_;

@@ -5,12 +5,14 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "depth/depth_maps.h"
+#include "io/depth_feed.h"
 #include "io/depth_recording.h"
 #include "puppet/tracker.h"
 
@@ -23,24 +25,32 @@ struct TrackerInput {
   std::uint16_t flags = 0;
   const std::uint16_t* raw_to_mm = nullptr;  // RAW11: the source's table (2048), else null
   double time_s = 0;                         // from the sequence's start
+  std::uint64_t dropped_before = 0;          // frames the source lost since the previous one
 
   // The runtime's view of it (pointers into this frame).
   puppet_depth_image image() const;
 };
 
-class DepthFileInput {
+// A depth file is the depth feed of the loop (io/depth_feed.h) with nothing ever lost and
+// no wait: the loop paces it when asked (--realtime).
+class DepthFileInput : public DepthFeed {
  public:
   // Opens a depth recording (.pdepth, by its signature) or an MSR depth map file (MAT v5);
   // throws formats::FormatError for anything else or a damaged file.
   explicit DepthFileInput(const std::string& path,
                           double msr_mm_per_count = formats::kMsrMillimetresPerCount);
-  ~DepthFileInput();
+  ~DepthFileInput() override;
   DepthFileInput(const DepthFileInput&) = delete;
   DepthFileInput& operator=(const DepthFileInput&) = delete;
 
   // The next frame; false at the end.
   bool next(TrackerInput& frame);
-  double nominal_fps() const { return fps_; }
+  SourceStatus next(TrackerInput& frame, std::chrono::milliseconds) override {
+    return next(frame) ? SourceStatus::Frame : SourceStatus::Ended;
+  }
+  std::string end_reason() const override;
+  bool live() const override { return false; }
+  double nominal_fps() const override { return fps_; }
   const std::string& path() const { return path_; }
   // Frames in all when known ahead (MSR), else 0.
   std::size_t frame_count() const;

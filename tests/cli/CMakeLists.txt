@@ -16,9 +16,19 @@ add_dependencies(test_cli_run puppet-run)
 # CSV; --realtime's pace; the refused targets.
 find_package(Threads REQUIRED)
 puppet_add_test(test_cli_run_osc SOURCES test_cli_run_osc.cpp cli_runner.cpp run_inputs.cpp
-                LIBS puppet_formats puppet_tiny_model puppet_osc_decode Threads::Threads
+                osc_receiver.cpp LIBS puppet_formats puppet_tiny_model puppet_osc_decode Threads::Threads
                 LABELS drivers)
 add_dependencies(test_cli_run_osc puppet-run)
+# puppet-run MODEL --depth DEPTH --tracker: the live loop over MSR depth to a receiver on
+# loopback, with models/tracker/tiny.toml's tracker trained in the test; Ctrl-C; --realtime;
+# refusals.
+puppet_add_test(test_cli_run_depth SOURCES test_cli_run_depth.cpp cli_runner.cpp osc_receiver.cpp
+                run_inputs.cpp
+                LIBS puppet_formats puppet_tiny_model puppet_osc_decode Threads::Threads
+                LABELS drivers REALDATA)
+target_compile_definitions(test_cli_run_depth PRIVATE
+  PUPPET_TINY_TRACKER_RECIPE="${PROJECT_SOURCE_DIR}/models/tracker/tiny.toml")
+add_dependencies(test_cli_run_depth puppet-run puppet-train)
 puppet_add_test(test_cli_run_realdata SOURCES test_cli_run_realdata.cpp cli_runner.cpp
                 LIBS puppet_training_fixtures REALDATA)
 add_dependencies(test_cli_run_realdata puppet-train puppet-run)

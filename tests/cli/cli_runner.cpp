@@ -18,7 +18,8 @@ static std::string slurp(const std::string& path) {
   return s.str();
 }
 
-RunResult run_tool(const std::string& program, const std::vector<std::string>& args) {
+RunResult run_tool(const std::string& program, const std::vector<std::string>& args,
+                   const std::function<void(int pid)>& while_running) {
   static int counter = 0;
   // One folder per test process, so parallel test executables never share files.
   static const std::string dir = scratch_dir("cli-runs-" + std::to_string(getpid()));
@@ -37,6 +38,7 @@ RunResult run_tool(const std::string& program, const std::vector<std::string>& a
     execv(argv[0], argv.data());
     _exit(127);
   }
+  if (while_running) while_running(pid);
   int status = 0;
   waitpid(pid, &status, 0);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -4,19 +4,9 @@
 // And the refusals: no output asked for, a bad HOST:PORT, a host that does not resolve.
 #include <catch2/catch.hpp>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <sys/uio.h>
-#include <unistd.h>
-
-#include <atomic>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "cli_runner.h"
@@ -25,6 +15,7 @@
 #include "inputs/inputs.h"
 #include "model/joint_sets.h"
 #include "osc_decode.h"
+#include "osc_receiver.h"
 #include "run_inputs.h"
 #include "test_paths.h"
 #include "tiny_model.h"
@@ -35,86 +26,6 @@ namespace fs = std::filesystem;
 namespace osc = puppet::drivers::test;
 
 namespace {
-
-// A UDP socket on 127.0.0.1 at a port the kernel picks, read on a thread of its own while
-// puppet-run sends (and with a large buffer besides), so no datagram is dropped.
-class Receiver {
- public:
-  struct Datagram {
-    std::vector<std::uint8_t> bytes;
-    double arrived_s = 0;  // the kernel's receive time stamp (SO_TIMESTAMPNS), not the thread's
-  };
-
-  Receiver() {
-    socket_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    REQUIRE(socket_ >= 0);
-    const int buffer = 8 << 20;  // the kernel caps it at net.core.rmem_max
-    ::setsockopt(socket_, SOL_SOCKET, SO_RCVBUF, &buffer, sizeof buffer);
-    const int on = 1;
-    REQUIRE(::setsockopt(socket_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) == 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    REQUIRE(::bind(socket_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
-    socklen_t len = sizeof addr;
-    REQUIRE(::getsockname(socket_, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
-    port_ = ntohs(addr.sin_port);
-    thread_ = std::thread([this] { receive(); });
-  }
-  ~Receiver() {
-    stop();
-    ::close(socket_);
-  }
-  Receiver(const Receiver&) = delete;
-  Receiver& operator=(const Receiver&) = delete;
-
-  std::string target() const { return "127.0.0.1:" + std::to_string(port_); }
-
-  // After the sender has exited: everything it sent is queued by then (loopback delivers
-  // within the send call); the thread drains the queue and ends.
-  const std::vector<Datagram>& stop() {
-    stopping_ = true;
-    if (thread_.joinable()) thread_.join();
-    return datagrams_;
-  }
-
- private:
-  void receive() {
-    std::vector<std::uint8_t> buffer(65536);
-    for (;;) {
-      pollfd p{socket_, POLLIN, 0};
-      const bool last_round = stopping_;
-      if (::poll(&p, 1, last_round ? 0 : 50) == 1) {
-        iovec data{buffer.data(), buffer.size()};
-        alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
-        msghdr message{};
-        message.msg_iov = &data;
-        message.msg_iovlen = 1;
-        message.msg_control = control;
-        message.msg_controllen = sizeof control;
-        const ssize_t n = ::recvmsg(socket_, &message, 0);
-        if (n < 0) continue;
-        Datagram d{{buffer.begin(), buffer.begin() + n}};
-        for (cmsghdr* c = CMSG_FIRSTHDR(&message); c; c = CMSG_NXTHDR(&message, c)) {
-          if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
-            timespec t;
-            std::memcpy(&t, CMSG_DATA(c), sizeof t);
-            d.arrived_s = static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-          }
-        }
-        datagrams_.push_back(std::move(d));
-      } else if (last_round) {
-        return;
-      }
-    }
-  }
-
-  int socket_ = -1;
-  int port_ = 0;
-  std::atomic<bool> stopping_{false};
-  std::thread thread_;
-  std::vector<Datagram> datagrams_;
-};
 
 // 120 frames at 30 fps: the left forearm down, up from frame 20 to 79 (the tiny model's
 // "wave"), then down again (idle), so the class changes twice and cross-fades each time.
@@ -146,10 +57,10 @@ TEST_CASE("puppet-run --osc: one bundle per frame, the CSV's values, the cross-f
   const std::string dir = test::scratch_dir("cli_run_osc");
   const std::string model = test::write_model_file(dir, test::tiny_model(), "tiny.puppet");
   const std::string user = write_waving_user(dir);
-  Receiver receiver;
+  test::OscReceiver receiver;
   const test::RunResult run = run_tool(
       "puppet-run", {model, user, "--osc", receiver.target(), "--out", dir + "/motion.csv"});
-  const std::vector<Receiver::Datagram>& got = receiver.stop();
+  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
   INFO(run.out << run.err);
   REQUIRE(run.exit_code == 0);
 
@@ -230,10 +141,10 @@ TEST_CASE("puppet-run --osc --realtime: the frames at the model's 30 fps") {
   const std::string dir = test::scratch_dir("cli_run_osc_realtime");
   const std::string model = test::write_model_file(dir, test::tiny_model(), "tiny.puppet");
   const std::string user = write_waving_user(dir);
-  Receiver receiver;
+  test::OscReceiver receiver;
   const test::RunResult run =
       run_tool("puppet-run", {model, user, "--osc", receiver.target(), "--realtime"});
-  const std::vector<Receiver::Datagram>& got = receiver.stop();
+  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
   INFO(run.out << run.err);
   REQUIRE(run.exit_code == 0);
   REQUIRE(got.size() >= 100);

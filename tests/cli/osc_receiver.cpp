@@ -1,0 +1,87 @@
+#include "osc_receiver.h"
+
+#include <catch2/catch.hpp>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/uio.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+
+namespace puppet::test {
+
+OscReceiver::OscReceiver() {
+  socket_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  REQUIRE(socket_ >= 0);
+  const int buffer = 8 << 20;  // the kernel caps it at net.core.rmem_max
+  ::setsockopt(socket_, SOL_SOCKET, SO_RCVBUF, &buffer, sizeof buffer);
+  const int on = 1;
+  REQUIRE(::setsockopt(socket_, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) == 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  REQUIRE(::bind(socket_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
+  socklen_t len = sizeof addr;
+  REQUIRE(::getsockname(socket_, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
+  port_ = ntohs(addr.sin_port);
+  thread_ = std::thread([this] { receive(); });
+}
+
+OscReceiver::~OscReceiver() {
+  stop();
+  ::close(socket_);
+}
+
+const std::vector<OscReceiver::Datagram>& OscReceiver::stop() {
+  stopping_ = true;
+  if (thread_.joinable()) thread_.join();
+  return datagrams_;
+}
+
+bool OscReceiver::wait_for(std::size_t n, double seconds) const {
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(seconds));
+  while (received_ < n) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+void OscReceiver::receive() {
+  std::vector<std::uint8_t> buffer(65536);
+  for (;;) {
+    pollfd p{socket_, POLLIN, 0};
+    const bool last_round = stopping_;
+    if (::poll(&p, 1, last_round ? 0 : 50) == 1) {
+      iovec data{buffer.data(), buffer.size()};
+      alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
+      msghdr message{};
+      message.msg_iov = &data;
+      message.msg_iovlen = 1;
+      message.msg_control = control;
+      message.msg_controllen = sizeof control;
+      const ssize_t n = ::recvmsg(socket_, &message, 0);
+      if (n < 0) continue;
+      Datagram d{{buffer.begin(), buffer.begin() + n}};
+      for (cmsghdr* c = CMSG_FIRSTHDR(&message); c; c = CMSG_NXTHDR(&message, c)) {
+        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+          timespec t;
+          std::memcpy(&t, CMSG_DATA(c), sizeof t);
+          d.arrived_s = static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+        }
+      }
+      datagrams_.push_back(std::move(d));
+      received_ = datagrams_.size();
+    } else if (last_round) {
+      return;
+    }
+  }
+}
+
+}  // namespace puppet::test

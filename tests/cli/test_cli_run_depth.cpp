@@ -1,0 +1,221 @@
+// puppet-run MODEL --depth DEPTH --tracker TRACKER: the live loop over real MSR Action3D depth,
+// run as a user runs it (a tracker trained by puppet-train, the tiny model), to a receiver on
+// loopback. Every depth frame gives one bundle, in
+// order, none dropped, each holding what the CSV of the same run holds; the older spelling
+// (MODEL DEPTH --tracker) is the same loop; Ctrl-C ends a run with its files written whole;
+// --realtime paces at the file's 15 fps; bad input is refused before any output.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "cli_runner.h"
+#include "core/files.h"
+#include "core/text.h"
+#include "depth/depth_maps.h"
+#include "osc_decode.h"
+#include "osc_receiver.h"
+#include "run_inputs.h"
+#include "test_paths.h"
+#include "tiny_model.h"
+
+using namespace puppet;
+using puppet::test::run_tool;
+namespace fs = std::filesystem;
+namespace osc = puppet::drivers::test;
+
+namespace {
+
+// 3.6 s of "high arm wave" (a01), 54 frames at 15 fps.
+const char* const kDepth = "depth/msr-action3d/a01_s01_e01_sdepth.mat";
+
+struct Inputs {
+  std::string dir, model, tracker, depth;
+  std::size_t frames = 0;
+};
+
+// The tracker of models/tracker/tiny.toml, trained once per test process by puppet-train
+// (two seconds): small, but it places arms, so the character moves with the person.
+const std::string& tiny_tracker() {
+  static const std::string path = [] {
+    const std::string p = test::scratch_dir("cli_run_depth_tracker") + "/tiny.ptk";
+    const test::RunResult fit =
+        run_tool("puppet-train", {"tracker", "fit", PUPPET_TINY_TRACKER_RECIPE, "-o", p});
+    INFO(fit.out << fit.err);
+    REQUIRE(fit.exit_code == 0);
+    return p;
+  }();
+  return path;
+}
+
+// The tiny model, the tiny tracker and a real depth file: the runtime gets its user from
+// the tracker, not from a file.
+Inputs inputs(const std::string& name) {
+  Inputs in;
+  in.tracker = tiny_tracker();
+  in.dir = test::scratch_dir(name);
+  in.model = test::write_model_file(in.dir, test::tiny_model(), "tiny.puppet");
+  in.depth = test::shared_data(kDepth);
+  in.frames = formats::read_msr_depth_mat(in.depth).frame_count();
+  return in;
+}
+
+// The rows after the header, each its own string (the lines are views of the file's text).
+std::vector<std::string> csv_rows(const std::string& path) {
+  const std::string text = formats::read_file(path);
+  const std::vector<formats::TextLine> lines = formats::split_lines(text);
+  REQUIRE(!lines.empty());
+  std::vector<std::string> rows;
+  for (std::size_t i = 1; i < lines.size(); ++i) rows.emplace_back(lines[i].text);
+  return rows;
+}
+
+double number(std::string_view field) {
+  return formats::parse_number(field, formats::Location::at_line("motion.csv", 0), "a value");
+}
+
+}  // namespace
+
+TEST_CASE("puppet-run MODEL --depth: one bundle per depth frame, in order, as the CSV has it") {
+  const Inputs in = inputs("cli_run_depth");
+  REQUIRE(in.frames == 54);
+  test::OscReceiver receiver;
+  const std::string csv = in.dir + "/motion.csv";
+  const test::RunResult run =
+      run_tool("puppet-run", {in.model, "--depth", in.depth, "--tracker", in.tracker, "--osc",
+                              receiver.target(), "--out", csv});
+  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
+  INFO(run.out << run.err);
+  REQUIRE(run.exit_code == 0);
+  CHECK_THAT(run.out, Catch::Contains("54 depth frames at 15 fps -> 54 frames (2 runtime steps "
+                                      "each)"));
+  CHECK_THAT(run.out, Catch::Contains("osc: " + receiver.target() + ", 54 bundles sent\n"));
+  CHECK_THAT(run.out, Catch::Contains(", 0 frames dropped"));
+
+  const std::vector<std::string> rows = csv_rows(csv);
+  REQUIRE(rows.size() == in.frames);
+  REQUIRE(got.size() == in.frames);  // every depth frame, none dropped, none twice
+  for (std::size_t f = 0; f < in.frames; ++f) {
+    INFO("frame " << f);
+    const std::vector<std::string_view> row = formats::split_fields(rows[f], ',');
+    const std::vector<osc::OscMessage> m = osc::decode_osc_bundle(got[f].bytes).messages;
+    REQUIRE(m.size() == 5 + 5);  // frame, the tiny model's 5 joints, root, class, blend, drive
+    CHECK(m[0].address == "/puppet/frame");
+    CHECK(std::get<std::int32_t>(m[0].args.at(0)) == static_cast<std::int32_t>(f));  // in order
+    CHECK(std::get<float>(m[0].args.at(1)) == Approx(f / 15.0).margin(1e-6));  // the file's times
+    CHECK(number(row[1]) == Approx(f / 15.0).margin(1e-6));
+    for (std::size_t j = 0; j < 5; ++j) {
+      for (std::size_t c = 0; c < 4; ++c) {
+        CHECK(std::fabs(std::get<float>(m[1 + j].args.at(c)) - number(row[6 + 4 * j + c])) < 1e-7);
+      }
+    }
+  }
+  // The tracker found the person, and the character moved with them.
+  CHECK_THAT(run.out, !Catch::Contains("a user in 0 frames"));
+  std::set<std::string> poses;
+  for (const std::string& row : rows) poses.insert(row.substr(row.find(',', row.find(',') + 1)));
+  CHECK(poses.size() > 10);
+
+  // The same chain by the other road: `puppet-run track` writes the tracker's users as a
+  // recording, and its replay at 30 fps steps the runtime twice on each 15 fps frame, as the
+  // loop does; so the loop's frame i is the replay's frame 2i + 1 (the replay ends after one
+  // step on the last frame, whose time ends it).
+  const std::string user = in.dir + "/user.rec";
+  REQUIRE(run_tool("puppet-run", {"track", in.tracker, in.depth, "--out", user}).exit_code == 0);
+  const std::string replayed = in.dir + "/replayed.csv";
+  REQUIRE(run_tool("puppet-run", {in.model, user, "--out", replayed}).exit_code == 0);
+  const std::vector<std::string> replay = csv_rows(replayed);
+  REQUIRE(replay.size() == 2 * in.frames - 1);
+  for (std::size_t f = 0; f + 1 < in.frames; ++f) {
+    INFO("frame " << f);
+    const std::vector<std::string_view> a = formats::split_fields(rows[f], ',');
+    const std::vector<std::string_view> b = formats::split_fields(replay[2 * f + 1], ',');
+    REQUIRE(a.size() == b.size());
+    for (std::size_t c = 2; c < a.size(); ++c) CHECK(a[c] == b[c]);  // class, root, rotations
+  }
+}
+
+TEST_CASE("puppet-run MODEL DEPTH --tracker is the same loop as --depth") {
+  const Inputs in = inputs("cli_run_depth_spelling");
+  const test::RunResult a =
+      run_tool("puppet-run", {in.model, "--depth", in.depth, "--tracker", in.tracker, "--out",
+                              in.dir + "/a.csv", "--classes", in.dir + "/a-classes.csv"});
+  const test::RunResult b =
+      run_tool("puppet-run", {in.model, in.depth, "--tracker", in.tracker, "--out",
+                              in.dir + "/b.csv", "--classes", in.dir + "/b-classes.csv"});
+  INFO(a.out << a.err << b.out << b.err);
+  REQUIRE(a.exit_code == 0);
+  REQUIRE(b.exit_code == 0);
+  CHECK(formats::read_file(in.dir + "/a.csv") == formats::read_file(in.dir + "/b.csv"));
+  CHECK(formats::read_file(in.dir + "/a-classes.csv") ==
+        formats::read_file(in.dir + "/b-classes.csv"));
+  CHECK(csv_rows(in.dir + "/a-classes.csv").size() == in.frames);
+}
+
+TEST_CASE("puppet-run MODEL --depth --realtime: the file's 15 fps; Ctrl-C ends it whole") {
+  const Inputs in = inputs("cli_run_depth_realtime");
+  const std::string csv = in.dir + "/motion.csv";
+  test::OscReceiver receiver;
+  // Interrupted once 20 frames have gone out (1.3 s in at 15 fps), well before the 54th.
+  bool came = false;
+  const test::RunResult run = run_tool("puppet-run",
+                                       {in.model, "--depth", in.depth, "--tracker", in.tracker,
+                                        "--osc", receiver.target(), "--out", csv, "--realtime"},
+                                       [&](int pid) {
+                                         came = receiver.wait_for(20, 60);
+                                         ::kill(pid, SIGINT);
+                                       });
+  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
+  INFO(run.out << run.err);
+  REQUIRE(came);
+  REQUIRE(run.exit_code == 0);
+  CHECK_THAT(run.err, Catch::Contains("interrupted after "));
+  REQUIRE(got.size() >= 20);
+  REQUIRE(got.size() < in.frames);
+  // Frame k left k / 15 s after frame 0, never before; the kernel stamps each arrival.
+  for (std::size_t k = 1; k < got.size(); ++k) {
+    INFO("frame " << k);
+    CHECK(got[k].arrived_s - got[0].arrived_s > static_cast<double>(k - 1) / 15);
+  }
+  // The file holds every frame that went out, and it parses to its last row.
+  const std::vector<std::string> rows = csv_rows(csv);
+  CHECK(rows.size() == got.size());
+  CHECK(formats::split_fields(rows.back(), ',').size() == 6 + 4 * 5);
+  CHECK_THAT(run.out, Catch::Contains(std::to_string(got.size()) + " depth frames at 15 fps"));
+}
+
+TEST_CASE("puppet-run MODEL --depth: refused arguments and input, no output written") {
+  const Inputs in = inputs("cli_run_depth_refused");
+  const std::string csv = in.dir + "/motion.csv";
+
+  const test::RunResult no_tracker =
+      run_tool("puppet-run", {in.model, "--depth", in.depth, "--out", csv});
+  CHECK(no_tracker.exit_code != 0);
+  CHECK_THAT(no_tracker.err, Catch::Contains("--tracker TRACKER"));
+
+  const test::RunResult both = run_tool("puppet-run", {in.model, in.depth, "--depth", in.depth,
+                                                       "--tracker", in.tracker, "--out", csv});
+  CHECK(both.exit_code != 0);
+  CHECK_THAT(both.err, Catch::Contains("give RECORDING or --depth DEPTH, not both"));
+
+  // A tracker file that is not one, and depth that is not depth: exit 1, the file named.
+  const test::RunResult bad_tracker =
+      run_tool("puppet-run", {in.model, "--depth", in.depth, "--tracker", in.model, "--out", csv});
+  CHECK(bad_tracker.exit_code == 1);
+  CHECK_THAT(bad_tracker.err, Catch::Contains(in.model + ": not a usable tracker file"));
+  const std::string text = in.dir + "/notes.txt";
+  formats::write_file_atomic(text, "not depth\n");
+  const test::RunResult bad_depth =
+      run_tool("puppet-run", {in.model, "--depth", text, "--tracker", in.tracker, "--out", csv});
+  CHECK(bad_depth.exit_code == 1);
+  CHECK_THAT(bad_depth.err, Catch::StartsWith("puppet-run: " + text));
+  for (const test::RunResult* r : {&no_tracker, &both, &bad_tracker, &bad_depth}) {
+    CHECK(r->out.empty());
+  }
+  CHECK_FALSE(fs::exists(csv));
+}
