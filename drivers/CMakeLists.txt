@@ -48,6 +48,8 @@ add_library(puppet_driver_io STATIC
   io/depth_image.cpp
   io/tracker_input.cpp
   io/tracker_session.cpp
+  io/sensor_feed.cpp
+  io/simulated_sensor_frames.cpp
 )
 target_link_libraries(puppet_driver_io PUBLIC puppet_kinect puppet_formats puppet_runtime
                                        PRIVATE puppet_desktop_options)

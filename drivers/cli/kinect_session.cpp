@@ -12,15 +12,27 @@ namespace {
 
 constexpr std::uint64_t kMicroframesPerFrame = 267;  // 30 fps on a high-speed bus
 
-void plug_simulation(usb::ReplayBus& bus, unsigned unplug_after_frames) {
+}  // namespace
+
+// Each plug starts the traffic anew: generated frames from frame 0, or the depth file from
+// its first frame.
+void KinectSession::plug_simulation(unsigned unplug_after_frames) {
   usb::ReplayOptions options;
   options.microframe_us = 125;  // real time: 30 frames per second
   options.unplug_after_packets = unplug_after_frames * kMicroframesPerFrame;
-  kinect::sim::plug_simulated_kinect(bus, std::make_unique<kinect::sim::DepthTrafficGenerator>(),
-                                     {}, options);
+  std::unique_ptr<kinect::sim::PacketSource> traffic;
+  const kinect::sim::CameraBehaviour camera;
+  if (options_.simulate_depth.empty()) {
+    traffic = std::make_unique<kinect::sim::DepthTrafficGenerator>();
+  } else {
+    depth_ = std::make_shared<io::SimulatedSensorFrames>(
+        options_.simulate_depth, kinect::sim::depth_table_of(camera), options_.mm_per_count);
+    traffic = std::make_unique<kinect::sim::FrameTraffic>(
+        [frames = depth_](std::vector<std::uint16_t>& values) { return frames->next(values); });
+  }
+  kinect::sim::plug_simulated_kinect(static_cast<usb::ReplayBus&>(*bus_), std::move(traffic),
+                                     camera, options);
 }
-
-}  // namespace
 
 KinectSession::KinectSession(const KinectOptions& options) : options_(options) {
   if (!options.simulate) {
@@ -31,12 +43,9 @@ KinectSession::KinectSession(const KinectOptions& options) : options_(options) {
     }
     return;
   }
-  auto bus = std::make_unique<usb::ReplayBus>();
-  plug_simulation(*bus, options.simulate_unplug);
-  bus_ = std::move(bus);
-  if (options.simulate_unplug > 0) {
-    replugger_ = std::thread([this] { replug_loop(options_.simulate_unplug); });
-  }
+  bus_ = std::make_unique<usb::ReplayBus>();
+  plug_simulation(options.simulate_unplug);
+  if (options.simulate_unplug > 0) replugger_ = std::thread([this] { replug_loop(); });
 }
 
 KinectSession::~KinectSession() {
@@ -45,14 +54,14 @@ KinectSession::~KinectSession() {
 }
 
 // The simulated cable goes back in a second after it was pulled (once).
-void KinectSession::replug_loop(unsigned /*frames*/) {
+void KinectSession::replug_loop() {
   auto& bus = static_cast<usb::ReplayBus&>(*bus_);
   while (!closing_ && bus.devices().size() == 2) {  // camera + motor: still plugged
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   for (int i = 0; i < 50 && !closing_; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  if (!closing_) plug_simulation(bus, 0);
+  if (!closing_) plug_simulation(0);
 }
 
 kinect::KinectUnit KinectSession::unit() {

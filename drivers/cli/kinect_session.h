@@ -8,6 +8,8 @@
 #include <string>
 #include <thread>
 
+#include "depth/depth_maps.h"
+#include "io/simulated_sensor_frames.h"
 #include "kinect/discovery.h"
 #include "usb/transport.h"
 
@@ -18,6 +20,9 @@ struct KinectOptions {
   bool simulate = false;         // --simulate: a generated Kinect instead of the USB bus
   unsigned simulate_unplug = 0;  // --simulate-unplug N: pull the simulated cable after N frames,
                                  // plug it back a second later
+  std::string simulate_depth;    // with simulate: the camera sends this depth file's frames
+                                 // (io/simulated_sensor_frames.h), not generated ones
+  double mm_per_count = formats::kMsrMillimetresPerCount;  // ... an MSR map's scale
 };
 
 // Exit codes, documented in docs/drivers/kinect.md.
@@ -44,11 +49,15 @@ class KinectSession {
   usb::Bus& bus() { return *bus_; }
   // The unit --serial names (or the first); throws KinectCliError(kNoDevice).
   kinect::KinectUnit unit();
+  // The depth file the simulated camera plays (simulate_depth), else null.
+  const io::SimulatedSensorFrames* simulated_depth() const { return depth_.get(); }
 
  private:
-  void replug_loop(unsigned frames);
+  void plug_simulation(unsigned unplug_after_frames);
+  void replug_loop();
   KinectOptions options_;
   std::unique_ptr<usb::Bus> bus_;
+  std::shared_ptr<io::SimulatedSensorFrames> depth_;
   std::atomic<bool> closing_{false};
   std::thread replugger_;
 };

@@ -1,18 +1,19 @@
-// `puppet-run MODEL RECORDING [--out OUT] [--classes FILE.csv] [--osc HOST:PORT] [--realtime]`
-// and `puppet-run MODEL --depth DEPTH --tracker TRACKER ...` (also spelt `MODEL DEPTH
-// --tracker TRACKER`): the runtime over user frames, each output frame fed to every sink asked
-// for (io/motion_sink.h): --out writes the character's motion as BVH, glTF (.gltf, .glb) or
-// CSV by OUT's extension, --classes the class in force per frame, --osc streams each frame as
-// one OSC bundle over UDP (io/osc_sink.h has the addresses). At least one of --out and --osc.
+// `puppet-run MODEL RECORDING [--out OUT] [--classes FILE.csv] [--osc HOST:PORT] [--realtime]`,
+// `puppet-run MODEL --depth DEPTH --tracker TRACKER ...` (also spelt `MODEL DEPTH --tracker
+// TRACKER`) and `puppet-run MODEL --kinect [--simulate DEPTH] --tracker TRACKER ...`: the runtime
+// over user frames, each output frame fed to every sink asked for (io/motion_sink.h): --out writes
+// the character's motion as BVH, glTF (.gltf, .glb) or CSV by OUT's extension, --classes the class
+// in force per frame, --osc streams each frame as one OSC bundle over UDP (io/osc_sink.h has the
+// addresses). At least one of --out and --osc.
 //
 // A recording is replayed at the model's rate: model frame k (time t0 + k / rate) takes the
 // latest recorded frame at or before its time, as a live sensor's frames reach a runtime that
-// steps at its own rate. Depth goes through the live loop (live_loop.h): one output frame per
-// depth frame, at the depth's rate. With --realtime frames go out at their times after the
-// first (steady clock), so a renderer sees live speed; without it, as fast as they come.
-// Every sink is opened before the first step (the OSC target resolved, the files' folders
-// checked), so bad arguments fail before any work; the time per frame counts puppet_step
-// alone.
+// steps at its own rate. Depth, from a file or a Kinect, goes through the live loop
+// (live_loop.h): one output frame per depth frame, at the depth's rate. With --realtime frames go
+// out at their times after the first (steady clock), so a renderer sees live speed; without it, as
+// fast as they come. Every sink is opened before the first step (the OSC target resolved, the
+// files' folders checked), so bad arguments fail before any work; the time per frame counts
+// puppet_step alone.
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -25,7 +26,10 @@
 #include "command.h"
 #include "inputs/inputs.h"
 #include "interrupt.h"
+#include "io/sensor_feed.h"
 #include "io/tracker_session.h"
+#include "kinect/kinect_depth_source.h"
+#include "kinect_session.h"
 #include "live_loop.h"
 #include "runtime_frames.h"
 
@@ -33,7 +37,8 @@ namespace puppet::drivers::cli {
 namespace {
 
 struct RunArgs {
-  std::string model, recording, depth, tracker;
+  std::string model, recording, depth, tracker, simulate;
+  bool kinect = false;
   SinkArgs sinks;
   double mm_per_count = formats::kMsrMillimetresPerCount;
   bool realtime = false;
@@ -80,6 +85,67 @@ int run_depth(const RunArgs& a) {
   return 0;
 }
 
+// The loop over a Kinect: a real one through libusb, or with --simulate the simulated one on
+// the replay bus playing a depth file as its USB traffic (io/simulated_sensor_frames.h).
+void run_kinect(const RunArgs& a) {
+  CharacterRun run(a.model, a.sinks);
+  io::TrackerSession tracker(a.tracker);
+  KinectOptions k;
+  k.simulate = !a.simulate.empty();
+  k.simulate_depth = a.simulate;
+  k.mm_per_count = a.mm_per_count;
+  KinectSession session(k);
+  session.unit();  // a clear "no Kinect" before anything opens
+  kinect::LiveSourceOptions live;
+  live.notice = [](const std::string& m) { std::fprintf(stderr, "puppet-run: %s\n", m.c_str()); };
+  std::unique_ptr<kinect::KinectDepthSource> source;
+  explain_errors(
+      [&] { source = std::make_unique<kinect::KinectDepthSource>(session.bus(), live); });
+  io::SensorFeed feed(*source);
+  run.open_files(feed.nominal_fps());
+  LiveResult r;
+  {
+    const InterruptGuard interrupt;
+    r = run_live_loop(feed, tracker, run, LiveOptions{}, interrupt.flag());
+  }
+  const kinect::LiveSourceStats stats = source->stats();
+  source->stop();
+  if (r.interrupted) {
+    std::fprintf(stderr, "puppet-run: interrupted after %llu depth frames; outputs written\n",
+                 static_cast<unsigned long long>(r.frames));
+  }
+  print_live_summary(r, feed.nominal_fps(), run);
+  std::printf("sensor: %llu frames dropped incomplete, %llu for a slow loop, %llu packets lost\n",
+              static_cast<unsigned long long>(stats.assembler.frames_dropped),
+              static_cast<unsigned long long>(stats.dropped_slow_consumer),
+              static_cast<unsigned long long>(stats.assembler.lost));
+  if (r.interrupted) return;
+  const io::SimulatedSensorFrames* simulated = session.simulated_depth();
+  if (simulated && !simulated->error().empty()) throw KinectCliError(kError, simulated->error());
+  // The simulated camera's traffic ends with its file: the run's normal end.
+  if (simulated && !source->disconnected()) {
+    std::printf(
+        "simulated Kinect: %zu frames of an empty room, then %zu of %s, each sent %d "
+        "times\n",
+        simulated->lead_in(), simulated->file_frames(), a.simulate.c_str(), simulated->repeats());
+    return;
+  }
+  if (source->disconnected()) {
+    throw KinectCliError(kUnplugged, r.end_reason);
+  }
+  throw KinectCliError(kError, r.end_reason);
+}
+
+int run_kinect_explained(const RunArgs& a) {
+  try {
+    run_kinect(a);
+    return kOk;
+  } catch (const KinectCliError& e) {
+    std::fprintf(stderr, "puppet-run: %s\n", e.what());
+    return e.code;
+  }
+}
+
 }  // namespace
 
 void add_run(CLI::App& app, int& exit_code) {
@@ -95,6 +161,10 @@ void add_run(CLI::App& app, int& exit_code) {
   app.add_option("--depth", args->depth,
                  "Depth in place of a recording (.pdepth, MSR .mat), through --tracker");
   app.add_option("--tracker", args->tracker, "The tracker file that turns depth into a user");
+  app.add_flag("--kinect", args->kinect,
+               "Depth from a Kinect v1 over USB, through --tracker, until Ctrl-C");
+  app.add_option("--simulate", args->simulate,
+                 "With --kinect: a simulated Kinect whose USB traffic plays this depth file");
   app.add_option("--mm-per-count", args->mm_per_count, "MSR depth maps' millimetres per count")
       ->check(CLI::Range(0.1, 100.0));
   app.add_flag("--realtime", args->realtime,
@@ -106,17 +176,29 @@ void add_run(CLI::App& app, int& exit_code) {
     if (!a.depth.empty() && !a.recording.empty()) {
       throw CLI::ValidationError("puppet-run MODEL", "give RECORDING or --depth DEPTH, not both");
     }
+    if (a.kinect && !(a.depth.empty() && a.recording.empty())) {
+      throw CLI::ValidationError("puppet-run MODEL", "--kinect takes no RECORDING or --depth");
+    }
+    if (!a.simulate.empty() && !a.kinect) {
+      throw CLI::ValidationError("puppet-run MODEL", "--simulate DEPTH goes with --kinect");
+    }
     // The older spelling: a depth file in the recording's place, with a tracker.
     if (!a.tracker.empty() && a.depth.empty()) std::swap(a.depth, a.recording);
-    if (a.depth.empty() && a.recording.empty()) {
-      throw CLI::RequiredError("puppet-run MODEL RECORDING (or --depth DEPTH --tracker TRACKER)");
+    if (a.depth.empty() && a.recording.empty() && !a.kinect) {
+      throw CLI::RequiredError(
+          "puppet-run MODEL RECORDING (or --depth DEPTH or --kinect, with --tracker TRACKER)");
     }
-    if (!a.depth.empty() && a.tracker.empty()) {
-      throw CLI::RequiredError("puppet-run MODEL --depth DEPTH: --tracker TRACKER");
+    if ((!a.depth.empty() || a.kinect) && a.tracker.empty()) {
+      throw CLI::RequiredError(a.kinect ? "puppet-run MODEL --kinect: --tracker TRACKER"
+                                        : "puppet-run MODEL --depth DEPTH: --tracker TRACKER");
     }
     if (a.sinks.out.empty() && a.sinks.osc.empty()) {
       throw CLI::RequiredError(
           "puppet-run MODEL RECORDING: --out OUT or --osc HOST:PORT (or both)");
+    }
+    if (a.kinect) {
+      exit_code = run_kinect_explained(a);
+      return;
     }
     exit_code = a.depth.empty() ? run_recording(a) : run_depth(a);
   });

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "kinect/protocol.h"
 
@@ -9,16 +10,17 @@ namespace puppet::drivers::kinect {
 namespace {
 
 float little_endian_float(const std::uint8_t* p) {
-  const std::uint32_t bits = static_cast<std::uint32_t>(p[0]) |
-                             static_cast<std::uint32_t>(p[1]) << 8 |
-                             static_cast<std::uint32_t>(p[2]) << 16 |
-                             static_cast<std::uint32_t>(p[3]) << 24;
+  const std::uint32_t bits =
+      static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
+      static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
   float f;
   std::memcpy(&f, &bits, sizeof f);
   return f;
 }
 
-bool within(float v, float low, float high) { return std::isfinite(v) && v >= low && v <= high; }
+bool within(float v, float low, float high) {
+  return std::isfinite(v) && v >= low && v <= high;
+}
 
 std::uint16_t to_table_value(double mm) {
   if (!std::isfinite(mm) || mm <= 0) return 0;
@@ -85,6 +87,30 @@ DepthToMm depth_table_fallback() {
 std::string DepthToMm::describe() const {
   return source == Source::Device ? "device calibration (protocol doc 6a)"
                                   : "fallback fit 123.6*tan(raw/2842.5+1.1863) (protocol doc 6b)";
+}
+
+std::vector<std::uint16_t> raw_for_mm_table(const DepthToMm& table) {
+  std::vector<std::uint16_t> raw(kMaxDepthMm, kDepthNoReading);
+  // The readings in raw order; both tables grow with raw (disparity), so one pass pairs each
+  // millimetre with its nearest reading.
+  std::vector<std::pair<int, int>> readings;  // (mm, raw)
+  for (int r = 0; r < kDepthRawValues; ++r) {
+    const int mm = table.mm[static_cast<std::size_t>(r)];
+    if (mm == 0 || mm >= kMaxDepthMm) continue;
+    if (!readings.empty() && mm < readings.back().first) continue;  // never seen; kept safe
+    readings.emplace_back(mm, r);
+  }
+  if (readings.empty()) return raw;
+  std::size_t at = 0;
+  for (int mm = readings.front().first; mm <= readings.back().first; ++mm) {
+    while (at + 1 < readings.size() && readings[at + 1].first <= mm) ++at;
+    std::size_t best = at;
+    if (at + 1 < readings.size() && readings[at + 1].first - mm < mm - readings[at].first) {
+      best = at + 1;
+    }
+    raw[static_cast<std::size_t>(mm)] = static_cast<std::uint16_t>(readings[best].second);
+  }
+  return raw;
 }
 
 }  // namespace puppet::drivers::kinect

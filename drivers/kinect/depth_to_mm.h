@@ -14,10 +14,10 @@ namespace puppet::drivers::kinect {
 // command 0x04 (fixed parameters) starting at byte 94 of its reply.
 struct DeviceCalibration {
   std::uint16_t const_shift = 0;
-  float emitter_distance_cm = 0;     // IR camera to projector baseline, ~7.5
-  float rgb_distance_cm = 0;         // IR to RGB camera (not needed for depth)
-  float reference_distance_cm = 0;   // zero-plane distance, ~120 (the formula treats it as cm)
-  float reference_pixel_size_mm = 0; // at 1280-wide resolution, ~0.104
+  float emitter_distance_cm = 0;      // IR camera to projector baseline, ~7.5
+  float rgb_distance_cm = 0;          // IR to RGB camera (not needed for depth)
+  float reference_distance_cm = 0;    // zero-plane distance, ~120 (the formula treats it as cm)
+  float reference_pixel_size_mm = 0;  // at 1280-wide resolution, ~0.104
 };
 
 // Reads the calibration from the two replies (payload bytes). nullopt when a reply is too
@@ -41,5 +41,12 @@ DepthToMm depth_table_from_device(const DeviceCalibration& calibration);
 // §6b fallback: mm = 123.6 * tan(raw / 2842.5 + 1.1863). The tangent passes pi/2 at raw ~1093,
 // beyond which the fit means nothing: those raws (and 2047) map to 0 = no reading.
 DepthToMm depth_table_fallback();
+
+// The table run backwards, for the simulated camera (kinect/sim) that sends depth taken in
+// millimetres as this camera's raw values: per millimetre 0 .. kMaxDepthMm - 1, the raw
+// value whose entry is nearest (the nearer raw on a tie). 2047 (no reading) for 0 and for
+// depths nearer or farther than the table's readings reach, as the sensor gives no reading
+// there; a capped entry (10 m) is not a reading.
+std::vector<std::uint16_t> raw_for_mm_table(const DepthToMm& table);
 
 }  // namespace puppet::drivers::kinect

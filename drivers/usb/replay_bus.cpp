@@ -47,6 +47,7 @@ class ReplayIsoStream : public IsoStream {
   void run() {
     StreamEnd why = StreamEnd::Stopped;
     std::string detail;
+    auto due = std::chrono::steady_clock::now();  // when the next transfer completes
     while (true) {
       if (stop_requested_) break;  // cancel: the remaining transfers are reaped below
       if (!slot_->present) {
@@ -63,10 +64,14 @@ class ReplayIsoStream : public IsoStream {
         idle = idle && p.empty();
       }
       // An idle device still takes bus time: don't spin a core on empty transfers.
-      if (idle && slot_->options.microframe_us == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      if (idle && slot_->options.microframe_us == 0)
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
       if (config_.packets_per_transfer > 0 && slot_->options.microframe_us > 0) {
-        std::this_thread::sleep_for(std::chrono::microseconds(
-            slot_->options.microframe_us * static_cast<unsigned>(config_.packets_per_transfer)));
+        // On the bus's clock, not after the work: a relative sleep adds the packets' handling
+        // to every transfer, which ran a 30 fps camera at 23 fps (measured, sanitized build).
+        due += std::chrono::microseconds(slot_->options.microframe_us *
+                                         static_cast<unsigned>(config_.packets_per_transfer));
+        std::this_thread::sleep_until(due);
       }
       if (exhausted) {
         --in_flight_;  // this one is reaped, not resubmitted
@@ -246,6 +251,8 @@ bool ReplayBus::watch(HotplugCallback callback) {
   return true;
 }
 
-long ReplayBus::live_transfers() { return g_live_transfers; }
+long ReplayBus::live_transfers() {
+  return g_live_transfers;
+}
 
 }  // namespace puppet::drivers::usb

@@ -219,3 +219,70 @@ TEST_CASE("puppet-run MODEL --depth: refused arguments and input, no output writ
   }
   CHECK_FALSE(fs::exists(csv));
 }
+
+TEST_CASE("puppet-run MODEL --kinect --simulate DEPTH: the live path from USB packets") {
+  const Inputs in = inputs("cli_run_kinect_simulated");
+  const std::string csv = in.dir + "/motion.csv";
+  test::OscReceiver receiver;
+  // The simulated camera sends an empty room for 60 frames (MSR's background is cut), then
+  // each 15 fps frame twice at 30 fps, as 242 isochronous packets a frame, paced at 125 us a
+  // microframe as on a high-speed bus; the driver assembles, unpacks and queues them.
+  const test::RunResult run =
+      run_tool("puppet-run", {in.model, "--kinect", "--simulate", in.depth, "--tracker", in.tracker,
+                              "--osc", receiver.target(), "--out", csv});
+  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
+  INFO(run.out << run.err);
+  REQUIRE(run.exit_code == 0);
+  const std::size_t sensor_frames = 60 + 2 * in.frames;
+  CHECK_THAT(run.out, Catch::Contains(std::to_string(sensor_frames) + " depth frames at 30 fps"));
+  CHECK_THAT(run.out, Catch::Contains(", 0 frames dropped\n"));
+  CHECK_THAT(
+      run.out,
+      Catch::Contains("sensor: 0 frames dropped incomplete, 0 for a slow loop, 0 packets lost"));
+  // The tracker saw the person in the file's frames and nobody in the empty room.
+  CHECK_THAT(run.out, Catch::Contains("a user in " + std::to_string(2 * in.frames) + " frames"));
+
+  const std::vector<std::string> rows = csv_rows(csv);
+  CHECK(rows.size() == sensor_frames);
+  REQUIRE(got.size() == sensor_frames);  // every sensor frame, none dropped, none twice
+  double last_time = -1;
+  for (std::size_t f = 0; f < got.size(); ++f) {
+    INFO("frame " << f);
+    const std::vector<osc::OscMessage> m = osc::decode_osc_bundle(got[f].bytes).messages;
+    REQUIRE(m.size() == 10);
+    CHECK(std::get<std::int32_t>(m[0].args.at(0)) == static_cast<std::int32_t>(f));  // in order
+    const double t = std::get<float>(m[0].args.at(1));  // the host clock at assembly
+    CHECK(t > last_time);
+    last_time = t;
+  }
+  // Paced as the sensor is: 30 frames a second of host time (the bus's clock), late by a
+  // scheduler's delay at most.
+  CHECK(last_time > (sensor_frames - 2) / 30.0);
+  CHECK(last_time < (sensor_frames - 1) / 30.0 + 1.0);
+}
+
+TEST_CASE("puppet-run MODEL --kinect: refused arguments and a bad depth file to simulate") {
+  const Inputs in = inputs("cli_run_kinect_refused");
+  const std::string csv = in.dir + "/motion.csv";
+  const test::RunResult no_kinect = run_tool(
+      "puppet-run", {in.model, "--simulate", in.depth, "--tracker", in.tracker, "--out", csv});
+  CHECK(no_kinect.exit_code != 0);
+  CHECK_THAT(no_kinect.err, Catch::Contains("--simulate DEPTH goes with --kinect"));
+  const test::RunResult with_depth =
+      run_tool("puppet-run",
+               {in.model, "--kinect", "--depth", in.depth, "--tracker", in.tracker, "--out", csv});
+  CHECK(with_depth.exit_code != 0);
+  CHECK_THAT(with_depth.err, Catch::Contains("--kinect takes no RECORDING or --depth"));
+  const test::RunResult no_tracker =
+      run_tool("puppet-run", {in.model, "--kinect", "--simulate", in.depth, "--out", csv});
+  CHECK(no_tracker.exit_code != 0);
+  CHECK_THAT(no_tracker.err, Catch::Contains("--kinect: --tracker TRACKER"));
+  const std::string text = in.dir + "/notes.txt";
+  formats::write_file_atomic(text, "not depth\n");
+  const test::RunResult bad_depth =
+      run_tool("puppet-run",
+               {in.model, "--kinect", "--simulate", text, "--tracker", in.tracker, "--out", csv});
+  CHECK(bad_depth.exit_code == 1);
+  CHECK_THAT(bad_depth.err, Catch::StartsWith("puppet-run: " + text));
+  CHECK_FALSE(fs::exists(csv));
+}

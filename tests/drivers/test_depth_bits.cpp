@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <random>
 #include <vector>
 
@@ -123,4 +124,42 @@ TEST_CASE("raw to millimetres: device calibration and the fallback") {
   std::vector<std::uint8_t> fixed(322, 0), shift = {0, 0, 200, 0};
   CHECK_FALSE(parse_device_calibration(fixed, shift));  // zeros: implausible
   CHECK_FALSE(parse_device_calibration(std::vector<std::uint8_t>(50), shift));
+}
+
+TEST_CASE("millimetres to raw: the table run backwards, nearest reading, none out of reach") {
+  // The simulated camera's calibration (kinect/sim), and the fallback fit.
+  DeviceCalibration c;
+  c.const_shift = 200;
+  c.emitter_distance_cm = 7.5f;
+  c.reference_distance_cm = 120.0f;
+  c.reference_pixel_size_mm = 0.1042f;
+  for (const DepthToMm& table : {depth_table_from_device(c), depth_table_fallback()}) {
+    const std::vector<std::uint16_t> raw = raw_for_mm_table(table);
+    REQUIRE(raw.size() == kMaxDepthMm);
+    CHECK(raw[0] == kDepthNoReading);
+    int nearest = 0, farthest = 0;  // the table's reading range
+    for (int r = 0; r < 2047; ++r) {
+      const int mm = table.mm[static_cast<std::size_t>(r)];
+      if (mm == 0 || mm >= kMaxDepthMm) continue;
+      if (nearest == 0) nearest = mm;
+      farthest = mm;
+    }
+    REQUIRE(nearest > 0);
+    for (int mm = 1; mm < kMaxDepthMm; ++mm) {
+      INFO(mm << " mm");
+      const std::uint16_t r = raw[static_cast<std::size_t>(mm)];
+      if (mm < nearest || mm > farthest) {
+        CHECK(r == kDepthNoReading);
+        continue;
+      }
+      REQUIRE(r < kDepthNoReading);
+      // No other reading is nearer to mm than the one chosen.
+      const int error = std::abs(table.mm[r] - mm);
+      for (int other = 0; other < 2047; ++other) {
+        const int v = table.mm[static_cast<std::size_t>(other)];
+        if (v == 0 || v >= kMaxDepthMm) continue;
+        if (std::abs(v - mm) < error) FAIL("raw " << other << " reads " << v);
+      }
+    }
+  }
 }

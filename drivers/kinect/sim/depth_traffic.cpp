@@ -1,6 +1,7 @@
 #include "kinect/sim/depth_traffic.h"
 
 #include <algorithm>
+#include <utility>
 
 #include "kinect/depth_bits.h"
 #include "kinect/iso_packet.h"
@@ -26,9 +27,13 @@ std::vector<std::uint16_t> synthetic_depth_frame(std::uint64_t frame) {
 }
 
 std::vector<Packet> depth_frame_packets(std::uint64_t frame, std::uint8_t& sequence) {
+  return depth_frame_packets(synthetic_depth_frame(frame).data(), frame, sequence);
+}
+
+std::vector<Packet> depth_frame_packets(const std::uint16_t* values, std::uint64_t frame,
+                                        std::uint8_t& sequence) {
   std::vector<std::uint8_t> packed(kDepth11BitFrameBytes);
-  const auto values = synthetic_depth_frame(frame);
-  pack_depth_11bit(values.data(), kDepthPixels, packed.data());
+  pack_depth_11bit(values, kDepthPixels, packed.data());
 
   std::vector<Packet> packets(kDepthPacketsPerFrame);
   for (std::size_t i = 0; i < kDepthPacketsPerFrame; ++i) {
@@ -36,8 +41,8 @@ std::vector<Packet> depth_frame_packets(std::uint64_t frame, std::uint8_t& seque
     const std::size_t bytes = std::min(kDepthPacketData, kDepth11BitFrameBytes - offset);
     PacketHeader header;
     header.stream = kStreamDepth;
-    header.position = i == 0 ? kPositionStart
-                             : (i + 1 == kDepthPacketsPerFrame ? kPositionEnd : kPositionMiddle);
+    header.position =
+        i == 0 ? kPositionStart : (i + 1 == kDepthPacketsPerFrame ? kPositionEnd : kPositionMiddle);
     header.sequence = sequence++;
     header.timestamp = timestamp_of(frame);
     Packet& p = packets[i];
@@ -50,14 +55,16 @@ std::vector<Packet> depth_frame_packets(std::uint64_t frame, std::uint8_t& seque
   return packets;
 }
 
-DepthTrafficGenerator::DepthTrafficGenerator(std::uint64_t frames, bool filler,
-                                             std::uint8_t first_sequence)
-    : frames_(frames), filler_(filler), sequence_(first_sequence) {}
+FrameTraffic::FrameTraffic(FrameSupplier frames, bool filler, std::uint8_t first_sequence)
+    : frames_(std::move(frames)), filler_(filler), sequence_(first_sequence) {}
 
-bool DepthTrafficGenerator::next(Packet& packet) {
+bool FrameTraffic::next(Packet& packet) {
   if (at_ == pending_.size()) {
-    if (frames_ != 0 && frame_ == frames_) return false;
-    pending_ = depth_frame_packets(frame_++, sequence_);
+    values_.resize(kDepthPixels);
+    // This runs on the bus's stream thread: a supplier that breaks its contract ends the
+    // traffic rather than throwing where nothing would catch it.
+    if (!frames_(values_) || values_.size() != kDepthPixels) return false;
+    pending_ = depth_frame_packets(values_.data(), frame_++, sequence_);
     // 8000 microframes / 30 frames = 266.7: the rest of a frame's microframes are empty.
     if (filler_) pending_.resize(267);
     at_ = 0;
@@ -65,6 +72,16 @@ bool DepthTrafficGenerator::next(Packet& packet) {
   packet = pending_[at_++];
   return true;
 }
+
+DepthTrafficGenerator::DepthTrafficGenerator(std::uint64_t frames, bool filler,
+                                             std::uint8_t first_sequence)
+    : FrameTraffic(
+          [frames, n = std::uint64_t{0}](std::vector<std::uint16_t>& values) mutable {
+            if (frames != 0 && n == frames) return false;
+            values = synthetic_depth_frame(n++);
+            return true;
+          },
+          filler, first_sequence) {}
 
 bool PacketList::next(Packet& packet) {
   if (at_ == packets_.size()) return false;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -27,7 +28,11 @@ inline std::uint64_t frame_of(std::uint32_t timestamp) {
 
 using Packet = std::vector<std::uint8_t>;
 
-// The 242 packets of one frame; `sequence` is the first packet's and comes back advanced.
+// The 242 packets of one frame of 640 x 480 raw values, stamped timestamp_of(frame);
+// `sequence` is the first packet's and comes back advanced.
+std::vector<Packet> depth_frame_packets(const std::uint16_t* values, std::uint64_t frame,
+                                        std::uint8_t& sequence);
+// ... of synthetic_depth_frame(frame).
 std::vector<Packet> depth_frame_packets(std::uint64_t frame, std::uint8_t& sequence);
 
 class PacketSource {
@@ -36,21 +41,33 @@ class PacketSource {
   virtual bool next(Packet& packet) = 0;  // false: no more traffic
 };
 
-// Frames 0, 1, 2, ... (forever when frames == 0). With filler, zero-length packets pad each
-// frame to the 267 microframes a 30 fps frame occupies on a high-speed bus.
-class DepthTrafficGenerator : public PacketSource {
+// Fills the next frame's 640 x 480 raw values; false when there are no more frames. It runs
+// on the bus's stream thread and must not throw.
+using FrameSupplier = std::function<bool(std::vector<std::uint16_t>& values)>;
+
+// The traffic of the frames a supplier gives, one after another, as the camera sends them.
+// With filler, zero-length packets pad each frame to the 267 microframes a 30 fps frame
+// occupies on a high-speed bus (so a bus paced at 125 us per microframe runs at 30 fps).
+class FrameTraffic : public PacketSource {
  public:
-  explicit DepthTrafficGenerator(std::uint64_t frames = 0, bool filler = true,
-                                 std::uint8_t first_sequence = 0);
+  explicit FrameTraffic(FrameSupplier frames, bool filler = true, std::uint8_t first_sequence = 0);
   bool next(Packet& packet) override;
 
  private:
-  std::uint64_t frames_;
+  FrameSupplier frames_;
   bool filler_;
   std::uint8_t sequence_;
   std::uint64_t frame_ = 0;
+  std::vector<std::uint16_t> values_;
   std::vector<Packet> pending_;
   std::size_t at_ = 0;
+};
+
+// Synthetic frames 0, 1, 2, ... (forever when frames == 0).
+class DepthTrafficGenerator : public FrameTraffic {
+ public:
+  explicit DepthTrafficGenerator(std::uint64_t frames = 0, bool filler = true,
+                                 std::uint8_t first_sequence = 0);
 };
 
 // A fixed list of packets (recorded, or generated and then edited by a test).

@@ -15,7 +15,8 @@ void put_le16(std::vector<std::uint8_t>& out, std::uint16_t v) {
 void put_float(std::vector<std::uint8_t>& out, std::size_t at, float f) {
   std::uint32_t bits;
   std::memcpy(&bits, &f, sizeof bits);
-  for (int i = 0; i < 4; ++i) out[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(bits >> (8 * i));
+  for (int i = 0; i < 4; ++i)
+    out[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(bits >> (8 * i));
 }
 
 std::vector<std::uint8_t> reply_bytes(std::uint16_t command, std::uint16_t tag,
@@ -28,9 +29,21 @@ std::vector<std::uint8_t> reply_bytes(std::uint16_t command, std::uint16_t tag,
   return out;
 }
 
-usb::UsbError stall() { return usb::UsbError(usb::UsbErrorKind::Stall, "request not supported"); }
+usb::UsbError stall() {
+  return usb::UsbError(usb::UsbErrorKind::Stall, "request not supported");
+}
 
 }  // namespace
+
+DepthToMm depth_table_of(const CameraBehaviour& b) {
+  DeviceCalibration c;
+  c.const_shift = b.const_shift;
+  c.emitter_distance_cm = b.emitter_distance_cm;
+  c.rgb_distance_cm = b.rgb_distance_cm;
+  c.reference_distance_cm = b.reference_distance_cm;
+  c.reference_pixel_size_mm = b.reference_pixel_size_mm;
+  return depth_table_from_device(c);
+}
 
 SimulatedCamera::SimulatedCamera(std::unique_ptr<PacketSource> depth_traffic,
                                  CameraBehaviour behaviour)
@@ -40,7 +53,8 @@ std::size_t SimulatedCamera::control(const usb::ControlSetup& setup, std::uint8_
                                      std::size_t length) {
   if (setup.request != kRequestCommand) throw stall();
   if (setup.request_type == kRequestTypeVendorOut) {
-    if (length < kCommandHeaderBytes || data[0] != kCommandMagic[0] || data[1] != kCommandMagic[1]) {
+    if (length < kCommandHeaderBytes || data[0] != kCommandMagic[0] ||
+        data[1] != kCommandMagic[1]) {
       throw stall();
     }
     const std::uint16_t words = static_cast<std::uint16_t>(data[2] | data[3] << 8);
@@ -156,8 +170,8 @@ SimulatedUnit plug_simulated_kinect(usb::ReplayBus& bus, std::unique_ptr<PacketS
                                     std::uint8_t address) {
   SimulatedUnit unit;
   unit.camera = {kVendorMicrosoft, kProductCamera, behaviour.bcd_device, 1, address, {1, 2}};
-  unit.motor = {kVendorMicrosoft, kProductMotor, 0x010B, 1, static_cast<std::uint8_t>(address - 1),
-                {1, 1}};
+  unit.motor = {
+      kVendorMicrosoft, kProductMotor, 0x010B, 1, static_cast<std::uint8_t>(address - 1), {1, 1}};
   unit.camera_model = std::make_shared<SimulatedCamera>(std::move(traffic), behaviour);
   unit.motor_model = std::make_shared<SimulatedMotor>();
   bus.plug(unit.motor, unit.motor_model);

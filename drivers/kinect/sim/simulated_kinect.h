@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "kinect/depth_to_mm.h"
 #include "kinect/sim/depth_traffic.h"
 #include "usb/replay_bus.h"
 
@@ -22,10 +23,14 @@ struct CameraBehaviour {
   float rgb_distance_cm = 2.4f;
   float reference_distance_cm = 120.0f;
   float reference_pixel_size_mm = 0.1042f;
-  int not_ready_polls = 0;     // "not ready" (empty) replies before each real one
+  int not_ready_polls = 0;         // "not ready" (empty) replies before each real one
   bool stale_reply_first = false;  // each command first sees a reply carrying the previous tag
-  bool mute = false;           // never replies: commands time out
+  bool mute = false;               // never replies: commands time out
 };
+
+// The raw-to-mm table the driver makes from this camera's replies (its calibration): what a
+// simulator inverts to send depth taken in millimetres as this camera's raw values.
+DepthToMm depth_table_of(const CameraBehaviour& behaviour);
 
 class SimulatedCamera : public usb::DeviceModel {
  public:
@@ -46,8 +51,8 @@ class SimulatedCamera : public usb::DeviceModel {
   CameraBehaviour behaviour_;
   std::map<std::uint16_t, std::uint16_t> registers_;
   std::vector<std::uint16_t> writes_;
-  std::vector<std::uint8_t> reply_;       // the pending reply, "" when none
-  std::vector<std::uint8_t> stale_;       // a stale one to hand out first
+  std::vector<std::uint8_t> reply_;  // the pending reply, "" when none
+  std::vector<std::uint8_t> stale_;  // a stale one to hand out first
   int polls_left_ = 0;
   std::uint16_t last_tag_ = 0;
 };
