@@ -1,124 +1,149 @@
-// `puppet-run MODEL RECORDING [--out OUT] [--classes FILE.csv] [--osc HOST:PORT] [--realtime]`
-// `[--tracker TRACKER]`: the runtime over a recording (with --tracker: a depth file, tracked
-// first, io/tracker_session.h), each step's output frame fed to every sink asked for
-// (io/motion_sink.h): --out writes the character's motion as BVH, glTF (.gltf, .glb) or CSV
-// by OUT's extension, --classes the class in force per frame, --osc streams each frame as one
-// OSC bundle over UDP (io/osc_sink.h has the addresses). At least one of --out and --osc.
-// Frames are replayed at the model's rate: model frame k (time t0 + k / rate) takes the
-// latest recorded frame at or before its time, as a live sensor's frames reach a runtime
-// that steps at its own rate. With --realtime frame k goes out at k / rate seconds after the
-// first (steady clock), so a renderer sees live speed; without it, as fast as they come.
-// Every sink is opened before the first step (the OSC target resolved, the files' folders
-// checked), so bad arguments fail before any work; the time per frame counts puppet_step
-// alone.
+// `puppet-run MODEL RECORDING [--out OUT] [--classes FILE.csv] [--osc HOST:PORT] [--realtime]`,
+// `puppet-run MODEL --depth DEPTH --tracker TRACKER ...` (also spelt `MODEL DEPTH --tracker
+// TRACKER`) and `puppet-run MODEL --kinect [--simulate DEPTH] --tracker TRACKER ...`: the runtime
+// over user frames, each output frame fed to every sink asked for (io/motion_sink.h): --out writes
+// the character's motion as BVH, glTF (.gltf, .glb) or CSV by OUT's extension, --classes the class
+// in force per frame, --osc streams each frame as one OSC bundle over UDP (io/osc_sink.h has the
+// addresses). At least one of --out and --osc.
+//
+// A recording is replayed at the model's rate: model frame k (time t0 + k / rate) takes the
+// latest recorded frame at or before its time, as a live sensor's frames reach a runtime that
+// steps at its own rate. Depth, from a file or a Kinect, goes through the live loop
+// (live_loop.h): one output frame per depth frame, at the depth's rate. With --realtime frames go
+// out at their times after the first (steady clock), so a renderer sees live speed; without it, as
+// fast as they come. Every sink is opened before the first step (the OSC target resolved, the
+// files' folders checked), so bad arguments fail before any work; the time per frame counts
+// puppet_step alone.
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "character_run.h"
 #include "command.h"
 #include "inputs/inputs.h"
-#include "io/motion_file_sink.h"
-#include "io/osc_sink.h"
+#include "interrupt.h"
+#include "io/sensor_feed.h"
 #include "io/tracker_session.h"
-#include "model_file.h"
+#include "kinect/kinect_depth_source.h"
+#include "kinect_session.h"
+#include "live_loop.h"
 #include "runtime_frames.h"
 
 namespace puppet::drivers::cli {
 namespace {
 
 struct RunArgs {
-  std::string model, recording, out, classes, osc, tracker;
+  std::string model, recording, depth, tracker, simulate;
+  bool kinect = false;
+  SinkArgs sinks;
+  double mm_per_count = formats::kMsrMillimetresPerCount;
   bool realtime = false;
 };
 
-// The user frames: the recording as it is, or with --tracker the depth file tracked first
-// (the same frames `puppet-run track` would write).
-formats::Recording user_frames(const RunArgs& a) {
-  if (a.tracker.empty()) return formats::load_user_frames(a.recording);
-  io::TrackerSession tracker(a.tracker);
-  io::DepthFileInput depth(a.recording);
-  return io::track_depth_file(tracker, depth, a.tracker);
-}
-
-void print_summary(const RunArgs& a, const io::OscSink* osc) {
-  if (!a.out.empty()) {
-    std::printf("motion: %s%s%s\n", a.out.c_str(),
-                a.classes.empty() ? "" : ", classes: ", a.classes.c_str());
-  } else if (!a.classes.empty()) {
-    std::printf("classes: %s\n", a.classes.c_str());
-  }
-  if (osc) {
-    std::printf("osc: %s, %llu bundles sent", a.osc.c_str(),
-                static_cast<unsigned long long>(osc->sent()));
-    if (osc->failed() > 0) {
-      std::printf(", %llu refused (nothing listening)",
-                  static_cast<unsigned long long>(osc->failed()));
-    }
-    std::printf("\n");
-  }
-}
-
-int run_model(const RunArgs& a) {
-  // The sinks first: a bad HOST:PORT, an unknown host or format, or a folder that cannot be
-  // written fails here, before the run.
-  std::vector<std::unique_ptr<io::MotionSink>> sinks;
-  io::OscSink* osc = nullptr;
-  if (!a.osc.empty()) {
-    auto sink = std::make_unique<io::OscSink>(a.osc);
-    osc = sink.get();
-    sinks.push_back(std::move(sink));
-  }
-  const ModelFile model(a.model);
-  Character character(model);
-  puppet_instance* p = character.instance();
-  const formats::Skeleton skeleton = character_skeleton(p, puppet_model_name(p));
-  constexpr double kRate = 30;  // models/FORMAT.md: the settings' frame rate (the Kinect's)
-  if (!a.out.empty()) sinks.push_back(std::make_unique<io::MotionFileSink>(a.out, skeleton, kRate));
-  if (!a.classes.empty()) sinks.push_back(std::make_unique<io::ClassesFileSink>(a.classes));
-
-  const formats::Recording recording = user_frames(a);
+int run_recording(const RunArgs& a) {
+  CharacterRun run(a.model, a.sinks);
+  run.open_files(kModelRate);
+  const formats::Recording recording = formats::load_user_frames(a.recording);
   require_kinect_v1(recording, a.recording);
-  std::vector<std::int32_t> rotations(4 * std::size_t{character.joints()});
-  puppet_character_pose pose{};
-  pose.rotations_q30 = rotations.data();
-  pose.joint_capacity = character.joints();
-  const std::vector<std::size_t> order = formats::replay_order(recording, kRate);
-  std::map<int, std::size_t> per_class;
-  std::chrono::duration<double> stepping{0};
+  const std::vector<std::size_t> order = formats::replay_order(recording, kModelRate);
   using Clock = std::chrono::steady_clock;
   const Clock::time_point first = Clock::now();
   for (std::size_t k = 0; k < order.size(); ++k) {
+    const double t = static_cast<double>(k) / kModelRate;
     if (a.realtime) {
       std::this_thread::sleep_until(
-          first + std::chrono::duration_cast<Clock::duration>(
-                      std::chrono::duration<double>(static_cast<double>(k) / kRate)));
+          first + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t)));
     }
-    const puppet_user_frame frame = to_runtime_frame(recording.frames[order[k]]);
-    const auto start = Clock::now();
-    const puppet_status status = puppet_step(p, &frame, &pose);
-    stepping += Clock::now() - start;
-    if (status != PUPPET_OK) throw std::runtime_error(puppet_status_message(status));
-    const io::CharacterFrame out =
-        character_frame(p, skeleton, pose, static_cast<std::uint32_t>(k), kRate);
-    for (const auto& sink : sinks) sink->add(out);
-    ++per_class[pose.class_index];
+    run.step(to_runtime_frame(recording.frames[order[k]]));
+    run.emit(static_cast<std::uint32_t>(k), t);
   }
-  for (const auto& sink : sinks) sink->finish();
-
+  run.finish();
   std::printf("%zu recorded frames -> %zu frames at %.0f fps, %.2f us per frame\n",
-              recording.frames.size(), order.size(), kRate,
-              order.empty() ? 0.0 : 1e6 * stepping.count() / static_cast<double>(order.size()));
-  for (const auto& [c, n] : per_class) {
-    const char* name = c >= 0 ? puppet_class_name(p, static_cast<std::uint32_t>(c)) : nullptr;
-    std::printf("  %-12s %zu frames\n", name ? name : "(no class)", n);
-  }
-  print_summary(a, osc);
+              recording.frames.size(), order.size(), kModelRate, run.step_us());
+  run.print_summary();
   return 0;
+}
+
+int run_depth(const RunArgs& a) {
+  CharacterRun run(a.model, a.sinks);
+  io::TrackerSession tracker(a.tracker);
+  io::DepthFileInput depth(a.depth, a.mm_per_count);
+  run.open_files(depth.nominal_fps());
+  LiveOptions options;
+  options.realtime = a.realtime;
+  const InterruptGuard interrupt;
+  const LiveResult r = run_live_loop(depth, tracker, run, options, interrupt.flag());
+  if (r.interrupted) {
+    std::fprintf(stderr, "puppet-run: interrupted after %llu depth frames; outputs written\n",
+                 static_cast<unsigned long long>(r.frames));
+  }
+  print_live_summary(r, depth.nominal_fps(), run);
+  return 0;
+}
+
+// The loop over a Kinect: a real one through libusb, or with --simulate the simulated one on
+// the replay bus playing a depth file as its USB traffic (io/simulated_sensor_frames.h).
+void run_kinect(const RunArgs& a) {
+  CharacterRun run(a.model, a.sinks);
+  io::TrackerSession tracker(a.tracker);
+  KinectOptions k;
+  k.simulate = !a.simulate.empty();
+  k.simulate_depth = a.simulate;
+  k.mm_per_count = a.mm_per_count;
+  KinectSession session(k);
+  session.unit();  // a clear "no Kinect" before anything opens
+  kinect::LiveSourceOptions live;
+  live.notice = [](const std::string& m) { std::fprintf(stderr, "puppet-run: %s\n", m.c_str()); };
+  std::unique_ptr<kinect::KinectDepthSource> source;
+  explain_errors(
+      [&] { source = std::make_unique<kinect::KinectDepthSource>(session.bus(), live); });
+  io::SensorFeed feed(*source);
+  run.open_files(feed.nominal_fps());
+  LiveResult r;
+  {
+    const InterruptGuard interrupt;
+    r = run_live_loop(feed, tracker, run, LiveOptions{}, interrupt.flag());
+  }
+  const kinect::LiveSourceStats stats = source->stats();
+  source->stop();
+  if (r.interrupted) {
+    std::fprintf(stderr, "puppet-run: interrupted after %llu depth frames; outputs written\n",
+                 static_cast<unsigned long long>(r.frames));
+  }
+  print_live_summary(r, feed.nominal_fps(), run);
+  std::printf("sensor: %llu frames dropped incomplete, %llu for a slow loop, %llu packets lost\n",
+              static_cast<unsigned long long>(stats.assembler.frames_dropped),
+              static_cast<unsigned long long>(stats.dropped_slow_consumer),
+              static_cast<unsigned long long>(stats.assembler.lost));
+  if (r.interrupted) return;
+  const io::SimulatedSensorFrames* simulated = session.simulated_depth();
+  if (simulated && !simulated->error().empty()) throw KinectCliError(kError, simulated->error());
+  // The simulated camera's traffic ends with its file: the run's normal end.
+  if (simulated && !source->disconnected()) {
+    std::printf(
+        "simulated Kinect: %zu frames of an empty room, then %zu of %s, each sent %d "
+        "times\n",
+        simulated->lead_in(), simulated->file_frames(), a.simulate.c_str(), simulated->repeats());
+    return;
+  }
+  if (source->disconnected()) {
+    throw KinectCliError(kUnplugged, r.end_reason);
+  }
+  throw KinectCliError(kError, r.end_reason);
+}
+
+int run_kinect_explained(const RunArgs& a) {
+  try {
+    run_kinect(a);
+    return kOk;
+  } catch (const KinectCliError& e) {
+    std::fprintf(stderr, "puppet-run: %s\n", e.what());
+    return e.code;
+  }
 }
 
 }  // namespace
@@ -127,23 +152,55 @@ void add_run(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RunArgs>();
   app.add_option("model", args->model, "A model file (puppet-train fit -o)");
   app.add_option("recording", args->recording,
-                 "User frames: a recording (.rec, .csv) or a Kinect v1 dataset file");
-  app.add_option("--out", args->out, "The character's motion: .bvh, .gltf, .glb or .csv");
-  app.add_option("--classes", args->classes, "Also write frame,class per frame to this CSV");
-  app.add_option("--osc", args->osc,
+                 "User frames: a recording (.rec, .csv) or a Kinect v1 dataset file "
+                 "(with --tracker: depth, as --depth)");
+  app.add_option("--out", args->sinks.out, "The character's motion: .bvh, .gltf, .glb or .csv");
+  app.add_option("--classes", args->sinks.classes, "Also write frame,class per frame to this CSV");
+  app.add_option("--osc", args->sinks.osc,
                  "Stream each frame as one OSC bundle over UDP to HOST:PORT (docs/cli.md)");
-  app.add_option("--tracker", args->tracker,
-                 "RECORDING is depth (.pdepth, MSR .mat): track it with this tracker file first");
+  app.add_option("--depth", args->depth,
+                 "Depth in place of a recording (.pdepth, MSR .mat), through --tracker");
+  app.add_option("--tracker", args->tracker, "The tracker file that turns depth into a user");
+  app.add_flag("--kinect", args->kinect,
+               "Depth from a Kinect v1 over USB, through --tracker, until Ctrl-C");
+  app.add_option("--simulate", args->simulate,
+                 "With --kinect: a simulated Kinect whose USB traffic plays this depth file");
+  app.add_option("--mm-per-count", args->mm_per_count, "MSR depth maps' millimetres per count")
+      ->check(CLI::Range(0.1, 100.0));
   app.add_flag("--realtime", args->realtime,
-               "Send the frames at the model's rate (30 fps), not as fast as they come");
+               "Send the frames at their rate (a recording: the model's 30 fps; depth: its own "
+               "times), not as fast as they come");
   app.callback([args, &exit_code] {
     if (args->model.empty()) return;  // a subcommand ran, or nothing was asked
-    if (args->recording.empty()) throw CLI::RequiredError("puppet-run MODEL RECORDING");
-    if (args->out.empty() && args->osc.empty()) {
+    RunArgs& a = *args;
+    if (!a.depth.empty() && !a.recording.empty()) {
+      throw CLI::ValidationError("puppet-run MODEL", "give RECORDING or --depth DEPTH, not both");
+    }
+    if (a.kinect && !(a.depth.empty() && a.recording.empty())) {
+      throw CLI::ValidationError("puppet-run MODEL", "--kinect takes no RECORDING or --depth");
+    }
+    if (!a.simulate.empty() && !a.kinect) {
+      throw CLI::ValidationError("puppet-run MODEL", "--simulate DEPTH goes with --kinect");
+    }
+    // The older spelling: a depth file in the recording's place, with a tracker.
+    if (!a.tracker.empty() && a.depth.empty()) std::swap(a.depth, a.recording);
+    if (a.depth.empty() && a.recording.empty() && !a.kinect) {
+      throw CLI::RequiredError(
+          "puppet-run MODEL RECORDING (or --depth DEPTH or --kinect, with --tracker TRACKER)");
+    }
+    if ((!a.depth.empty() || a.kinect) && a.tracker.empty()) {
+      throw CLI::RequiredError(a.kinect ? "puppet-run MODEL --kinect: --tracker TRACKER"
+                                        : "puppet-run MODEL --depth DEPTH: --tracker TRACKER");
+    }
+    if (a.sinks.out.empty() && a.sinks.osc.empty()) {
       throw CLI::RequiredError(
           "puppet-run MODEL RECORDING: --out OUT or --osc HOST:PORT (or both)");
     }
-    exit_code = run_model(*args);
+    if (a.kinect) {
+      exit_code = run_kinect_explained(a);
+      return;
+    }
+    exit_code = a.depth.empty() ? run_recording(a) : run_depth(a);
   });
 }
 
