@@ -4,15 +4,19 @@
 //
 // counts the instructions of the counted frames' puppet_tracker_step calls alone (the
 // frames that learn the background go through puppet_tracker_step directly, outside the
-// collection); divide by the frame count it prints. The cases:
+// collection); divide by the frame count it prints. It prints the fingerprint of the
+// counted frames' outputs too (fingerprint_step, tracker_fixtures.h): a change that means to
+// cut the cost alone keeps it. The cases:
 //
 //   (none)                   the worst case: a forest of 3 trees in which every sample walks
 //                            20 nodes (random splits to depth 12, then splits every sample
 //                            follows), 5 votes per leaf, probes within 500 mm; the default
-//                            settings (2048 samples, 512 votes per joint); a room (floor,
+//                            settings (1024 samples, 512 votes per joint); a room (floor,
 //                            wall) learned over its background frames, then 20 frames with a
-//                            person of 64 x 128 pixels at 2 m (the grid of stride 2 meets
-//                            exactly 2048 of their pixels)
+//                            person of 48 x 192 pixels at 2 m (the grid of stride 3 meets
+//                            exactly 1024 of their pixels: every sample the cap allows)
+//   --raw11                  the same frames as the Kinect v1's driver delivers them: 640 x
+//                            480 raw 11-bit disparity, through the file's nominal table
 //   --file TRACKER           the same room and person with a trained tracker file
 //   --file TRACKER --msr MAT 20 frames of an MSR Action3D depth map (5 mm per count,
 //                            PUPPET_DEPTH_BACKGROUND_REMOVED), from frame 10 or --from N
@@ -44,11 +48,16 @@ constexpr int kFrames = 20;
 struct Args {
   std::string file, msr;
   int from = 10;
+  bool raw11 = false;
 };
 
 bool parse(int argc, char** argv, Args* a) {
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
+    if (k == "--raw11") {
+      a->raw11 = true;
+      continue;
+    }
     if (i + 1 >= argc) return false;
     if (k == "--file") {
       a->file = argv[++i];
@@ -60,7 +69,7 @@ bool parse(int argc, char** argv, Args* a) {
       return false;
     }
   }
-  return a->msr.empty() || !a->file.empty();
+  return a->msr.empty() || (!a->file.empty() && !a->raw11);
 }
 
 ModelBytes tracker_bytes(const Args& a) {
@@ -76,7 +85,7 @@ std::vector<Scene> counted_frames(const Args& a, std::uint16_t* flags) {
     *flags = 0;
     for (int i = 0; i < kFrames; ++i) {
       Scene s = room();
-      s.box(128 + (i & 1), 56, 191 + (i & 1), 183, 2000);
+      s.box(128 + (i & 1), 24, 175 + (i & 1), 215, 2000);
       frames.push_back(s);
     }
     return frames;
@@ -103,7 +112,8 @@ std::vector<Scene> counted_frames(const Args& a, std::uint16_t* flags) {
 int main(int argc, char** argv) {
   Args a;
   if (!parse(argc, argv, &a)) {
-    std::fprintf(stderr, "usage: bench_tracker [--file TRACKER [--msr DEPTH.mat [--from N]]]\n");
+    std::fprintf(stderr,
+                 "usage: bench_tracker [--raw11] [--file TRACKER [--msr DEPTH.mat [--from N]]]\n");
     return 2;
   }
   const ModelBytes file = tracker_bytes(a);
@@ -118,34 +128,41 @@ int main(int argc, char** argv) {
       PUPPET_OK) {
     return 1;
   }
+  rtk::TrackerView view;
+  rtk::Problem problem;
+  if (!rtk::open_tracker(file.data(), file.size(), &view, &problem)) return 1;
   std::uint16_t flags = 0;
   const std::vector<Scene> frames = counted_frames(a, &flags);
+  // Each frame as the case delivers it: the scene's millimetres, or its raw disparity.
+  std::vector<RawScene> raw;
+  for (std::size_t f = 0; a.raw11 && f < frames.size(); ++f) {
+    raw.push_back(raw11_doubled(frames[f], view.depth_table));
+  }
   puppet_user_frame user;
   int learning = 0;
   if (!(flags & PUPPET_DEPTH_BACKGROUND_REMOVED)) {
-    rtk::TrackerView view;
-    rtk::Problem problem;
-    if (!rtk::open_tracker(file.data(), file.size(), &view, &problem)) return 1;
     const Scene empty = room();
+    const RawScene empty_raw = raw11_doubled(empty, view.depth_table);
     for (; learning < view.settings->background_frames; ++learning) {
-      const puppet_depth_image image = empty.image();
+      const puppet_depth_image image = a.raw11 ? empty_raw.image() : empty.image();
       puppet_tracker_step(t, &image, &user);
     }
   }
-  std::uint64_t samples = 0, present = 0;
-  for (const Scene& s : frames) {
-    const puppet_depth_image image = s.image(flags);
+  std::uint64_t samples = 0, present = 0, outputs = kFnvOffset;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const puppet_depth_image image = a.raw11 ? raw[f].image(flags) : frames[f].image(flags);
     if (counted_step(t, &image, &user) != PUPPET_OK) return 1;
     puppet_tracker_trace trace;
     puppet_tracker_trace_get(t, &trace);
+    outputs = fingerprint_step(user, trace, outputs);
     samples += trace.sampled_pixels;
     present += user.user_present;
   }
   std::printf(
       "counted frames: %zu (after %d learning), with the user: %llu, samples per frame: "
-      "%llu, workspace %u bytes\n",
+      "%llu, file %u bytes, workspace %u bytes, outputs 0x%016llx\n",
       frames.size(), learning, static_cast<unsigned long long>(present),
       static_cast<unsigned long long>(frames.empty() ? 0 : samples / frames.size()),
-      info.workspace_bytes);
+      info.file_bytes, info.workspace_bytes, static_cast<unsigned long long>(outputs));
   return 0;
 }

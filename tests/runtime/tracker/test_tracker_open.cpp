@@ -51,7 +51,7 @@ TEST_CASE("the hand-built tracker opens and its summary says what it holds") {
   CHECK(info.trees == 1);
   CHECK(info.parts == 21);
   CHECK(info.max_tree_depth == 2);  // the longest path: the root and a leaf
-  CHECK(info.sample_pixels == 2048);
+  CHECK(info.sample_pixels == 1024);
   CHECK(info.nodes == 3);
   CHECK(info.leaves == 2);
   CHECK(info.votes == 3);
@@ -61,13 +61,13 @@ TEST_CASE("the hand-built tracker opens and its summary says what it holds") {
 }
 
 TEST_CASE("with the default settings the workspace stays within 1 MB") {
-  // The defaults: a 320 x 240 working image, 2048 samples, 512 votes per joint.
+  // The defaults: a 320 x 240 working image, 1024 samples, 512 votes per joint.
   const ModelBytes bytes = bytes_of(random_forest(3, 20, 5, 500, 1));
   puppet_status status;
   const puppet_tracker_info info = info_of(bytes, &status);
   INFO(info.message);
   REQUIRE(status == PUPPET_OK);
-  CHECK(info.sample_pixels == 2048);
+  CHECK(info.sample_pixels == 1024);
   CHECK(info.max_tree_depth == 20);
   std::printf("measured: workspace %u bytes with the default settings (file %u bytes)\n",
               info.workspace_bytes, info.file_bytes);

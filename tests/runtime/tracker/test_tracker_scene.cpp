@@ -39,7 +39,7 @@ TEST_CASE("the hand-built forest's votes and joints are what the rules give by h
   const puppet_tracker_trace t = run.trace();
   REQUIRE(t.person_found == 1);
   CHECK(t.person_pixels == 800);
-  // 800 <= 2048: every person pixel, stride 1, in raster order.
+  // 800 <= 1024: every person pixel, stride 1, in raster order.
   REQUIRE(t.sampled_pixels == 800);
   CHECK(t.stride == 1);
   // The probe 150 mm up: scale (18719048 + 1000) / 2000 = 9360, -150 * 9360 + 32768 >> 16 =

@@ -83,7 +83,48 @@ class ForestBuilder {
   std::uint32_t first_node_ = 0, first_leaf_ = 0;
 };
 
+// FNV-1a 64, a number at a time as its little-endian bytes.
+class Fingerprint {
+ public:
+  explicit Fingerprint(std::uint64_t hash) : hash_(hash) {}
+  void add(std::uint32_t v, int bytes) {
+    for (int k = 0; k < bytes; ++k) hash_ = (hash_ ^ ((v >> (8 * k)) & 0xFFu)) * 0x100000001b3ull;
+  }
+  void add_i32(const std::int32_t* v, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) add(static_cast<std::uint32_t>(v[i]), 4);
+  }
+  template <typename T>
+  void add_all(const T* v, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) add(v[i], sizeof(T));
+  }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  std::uint64_t hash_;
+};
+
 }  // namespace
+
+std::uint64_t fingerprint_step(const puppet_user_frame& user, const puppet_tracker_trace& trace,
+                               std::uint64_t hash) {
+  Fingerprint f(hash);
+  f.add_i32(&user.position_mm[0][0], 3 * PUPPET_USER_JOINTS);
+  f.add_all(user.tracking, PUPPET_USER_JOINTS);
+  f.add(user.user_present, 1);
+  const std::size_t pixels = std::size_t{kWidth} * kHeight;
+  f.add_all(trace.depth_mm, pixels);
+  f.add_all(trace.mask, pixels);
+  f.add(trace.person_pixels, 4);
+  f.add(trace.sampled_pixels, 4);
+  f.add(trace.stride, 2);
+  f.add_all(trace.sample_pixel, trace.sampled_pixels);
+  f.add_all(trace.sample_part, trace.sampled_pixels);
+  f.add_i32(&trace.vote_joint_mm[0][0], 3 * PUPPET_USER_JOINTS);
+  f.add_all(trace.vote_confidence_q15, PUPPET_USER_JOINTS);
+  f.add(trace.person_found, 1);
+  f.add(trace.swapped, 1);
+  return f.value();
+}
 
 rtk::TreeNode split(int16_t u_col, int16_t u_row, int16_t v_col, int16_t v_row, int16_t threshold,
                     std::uint32_t next) {
@@ -174,6 +215,44 @@ puppet_depth_image depth_image(const std::uint16_t* pixels, int width, int heigh
 
 puppet_depth_image Scene::image(std::uint16_t flags) const {
   return depth_image(mm.data(), width, height, PUPPET_DEPTH_MM, flags);
+}
+
+RawScene raw11_doubled(const Scene& s, const std::uint16_t* table) {
+  // The table's readings in raw order (their depths never decrease: TRACKER-FORMAT.md), and
+  // each depth's raw value found once.
+  std::vector<std::uint16_t> raws, depths;
+  for (std::uint16_t r = 0; r < 2048; ++r) {
+    if (table[r] != 0) raws.push_back(r), depths.push_back(table[r]);
+  }
+  std::vector<std::uint16_t> raw_of(65536, 0);
+  std::vector<bool> known(65536, false);
+  const auto nearest_raw = [&](std::uint16_t z) {
+    if (z == 0 || raws.empty()) return std::uint16_t{2047};
+    if (!known[z]) {
+      const std::size_t k = static_cast<std::size_t>(
+          std::lower_bound(depths.begin(), depths.end(), z) - depths.begin());
+      std::size_t best = k < depths.size() ? k : k - 1;
+      if (k > 0 && k < depths.size() && z - depths[k - 1] < depths[k] - z) best = k - 1;
+      raw_of[z] = raws[best];
+      known[z] = true;
+    }
+    return raw_of[z];
+  };
+  const int w = 2 * s.width;
+  RawScene out;
+  out.raw.assign(std::size_t{4} * s.mm.size(), 2047);
+  for (int row = 0; row < s.height; ++row) {
+    for (int col = 0; col < s.width; ++col) {
+      const std::uint16_t r = nearest_raw(s.at(col, row));
+      const std::size_t top = std::size_t{2} * row * w + 2 * col;
+      out.raw[top] = out.raw[top + 1] = out.raw[top + w] = out.raw[top + w + 1] = r;
+    }
+  }
+  return out;
+}
+
+puppet_depth_image RawScene::image(std::uint16_t flags) const {
+  return depth_image(raw.data(), 2 * kWidth, 2 * kHeight, PUPPET_DEPTH_RAW11, flags);
 }
 
 int floor_row(int z_mm, int camera_height_mm) {

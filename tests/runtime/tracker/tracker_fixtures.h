@@ -71,6 +71,16 @@ struct Scene {
   puppet_depth_image image(std::uint16_t flags = 0) const;
 };
 
+// A 320 x 240 scene as the Kinect v1's driver delivers it: 640 x 480 raw 11-bit disparity, each
+// working pixel a 2 x 2 block of the raw value whose entry in `table` (2048 entries, a tracker
+// file's nominal one) is nearest its depth; 2047 (no reading) where it has none.
+struct RawScene {
+  std::vector<std::uint16_t> raw;
+  // PUPPET_DEPTH_RAW11 with no table of its own: the tracker reads it through its file's.
+  puppet_depth_image image(std::uint16_t flags = 0) const;
+};
+RawScene raw11_doubled(const Scene& s, const std::uint16_t* table);
+
 // A room as a Kinect 1 m above a flat floor, looking level, sees it: the floor, and a wall
 // at `wall_mm` (the depth of each pixel is where its ray meets the nearer of the two).
 Scene room(int camera_height_mm = 1000, int wall_mm = 3500);
@@ -120,6 +130,15 @@ struct VoteLists {
   void add(int j, int n, int x, int y, int z, std::uint32_t w);
   void run(const rt::Vec3Mm* hints = nullptr, std::uint32_t hinted = 0);  // requires it to run
 };
+
+// FNV-1a 64 over every output bit of a step, continuing from `hash`: the user frame (each
+// joint's position and tracking state, user_present) and the trace (the working image, the
+// mask, the person's and the samples' counts and the grid's stride, each sample's pixel and
+// part, mean shift's joints and their confidences, person_found, swapped). Numbers go in as
+// their little-endian bytes, so a fingerprint is the same on every target.
+constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ull;
+std::uint64_t fingerprint_step(const puppet_user_frame& user, const puppet_tracker_trace& trace,
+                               std::uint64_t hash = kFnvOffset);
 
 // The mask value at (col, row) of the last step.
 int mask_at(const puppet_tracker_trace& t, int col, int row);

@@ -56,7 +56,7 @@ rtk::TrackerSettings default_tracker_settings() {
   s.min_depth_mm = 500;    // the Kinect v1 reads from about 0.8 m in its default range
   s.max_depth_mm = 4500;   // ... to about 4 m with usable noise (about 3 cm at 4 m)
   s.probe_far_mm = 10000;  // farther than anything real
-  s.sample_pixels = 2048;
+  s.sample_pixels = 1024;
   s.background_frames = 30;      // one second
   s.background_margin_mm = 120;  // two depth steps at 4.5 m (about 59 mm each)
   s.floor_margin_mm = 80;

@@ -11,7 +11,7 @@
 namespace puppet::trainer::tracker {
 
 // 320 x 240 at the SDK's nominal intrinsics (focal 285.63 px, centre (160, 120)), the
-// trainer's 21 parts, 2048 samples, 512 votes per joint (docs/runtime/tracker.md says what
+// trainer's 21 parts, 1024 samples, 512 votes per joint (docs/runtime/tracker.md says what
 // each value does; models/TRACKER-FORMAT.md, their ranges). max_tree_depth is 20: a forest
 // deeper than that must say so.
 rtk::TrackerSettings default_tracker_settings();

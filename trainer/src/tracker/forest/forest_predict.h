@@ -20,7 +20,7 @@ namespace puppet::trainer::tracker {
 
 // The runtime's settings that shape the path (the tracker file's, default_tracker_settings').
 struct PredictOptions {
-  int sample_pixels = 2048;
+  int sample_pixels = 1024;
   std::uint16_t far_mm = 10000;           // probe_far_mm
   std::array<double, 20> bandwidth_mm{};  // 0: 80 mm
   int iterations = 8;                     // mean_shift_iterations
