@@ -2,6 +2,7 @@
 
 #include "tracker/mask.h"
 #include "tracker/tracker_format.h"
+#include "tracker/tracker_math.h"
 
 namespace puppet::rt::tracker {
 namespace {
@@ -30,6 +31,35 @@ uint8_t carried(uint8_t last) {
   return last == kMaskPerson ? kMaskWasPerson : kMaskNone;
 }
 
+// Two pixels side by side (a cell's row) as one number: their two bytes, or stored from one.
+// Byte by byte, as the compiler merges them into one load or store (memcpy would be a call:
+// the runtime is built freestanding).
+uint32_t pair_at(const uint8_t* p) {
+  return p[0] | uint32_t{p[1]} << 8;
+}
+
+void set_pair(uint8_t* p, uint32_t v) {
+  p[0] = static_cast<uint8_t>(v);
+  p[1] = static_cast<uint8_t>(v >> 8);
+}
+
+// A cell of which no pixel is foreground, both rows' pairs at once: the mask carries the
+// person's last pixels (the last frame's final mask holds 0, 1 or kMaskPerson only, so bit 1
+// of a byte is the person's, and shifted up one it is kMaskWasPerson), and the ages restart
+// when the caller says so. Its flags.
+inline uint32_t quiet_cell(const Pixels& p, uint32_t i, bool clear_age) {
+  static_assert(kMaskPerson == 2 && kMaskWasPerson == 4, "bit 1 shifted up one");
+  const uint32_t top = (pair_at(p.mask + i) & 0x0202u) << 1;
+  const uint32_t bottom = (pair_at(p.mask + i + kWidth) & 0x0202u) << 1;
+  set_pair(p.mask + i, top);
+  set_pair(p.mask + i + kWidth, bottom);
+  if (clear_age) {
+    set_pair(p.age + i, 0);
+    set_pair(p.age + i + kWidth, 0);
+  }
+  return (top | bottom) != 0 ? kCellWasPerson : 0;
+}
+
 // Two readings that agree within the margin (both there).
 bool agree(uint32_t a, uint32_t b, uint32_t margin) {
   return a != 0 && b != 0 && (a > b ? a - b : b - a) <= margin;
@@ -47,38 +77,60 @@ uint32_t nearest_foreground(const Pixels& p, const uint32_t (&at)[4], const uint
   return nearest;
 }
 
-// Visits the pixels cell by cell: `decide(i, row, col)` gives pixel i's new mask value
-// (carried bit and foreground bit); the mask and the cell's summary are written here.
-template <typename Decide>
-void by_cells(const Pixels& p, CellBox* box, const Decide& decide) {
+// A cell's flags between the two passes of by_cells: not yet decided (no real cell's flags:
+// at most 4 pixels and kCellWasPerson).
+constexpr uint8_t kCellBusy = 0xFF;
+
+// Visits the pixels cell by cell, in two passes. The first takes every cell `quiet(i)` says
+// none of whose pixels can be foreground (i its top left; most of a frame's) with
+// quiet_cell's few stores, and marks the others busy; the second takes the busy ones pixel by
+// pixel, `decide(i, row, col)` giving pixel i's new mask value (carried bit and foreground
+// bit). Each cell's result depends on its own pixels alone, so the order does not matter;
+// kept apart, each pass's loop stays small enough for the compiler to keep it in registers.
+// The mask and the cells' summary are written here.
+template <typename Quiet, typename Decide>
+void by_cells(const Pixels& p, CellBox* box, bool clear_age, const Quiet& quiet,
+              const Decide& decide) {
   *box = CellBox{};
   static_assert(kMaskForeground == 1 && kMaskWasPerson == 4, "the bits a cell counts");
   for (uint32_t cr = 0; cr < kCellRows; ++cr) {
-    const uint32_t row = 2 * cr;
     for (uint32_t cc = 0; cc < kCellCols; ++cc) {
-      const uint32_t col = 2 * cc, i = row * kWidth + col;
-      const uint32_t at[4] = {i, i + 1, i + kWidth, i + kWidth + 1};
-      const uint8_t m[4] = {decide(at[0], row, col), decide(at[1], row, col + 1),
-                            decide(at[2], row + 1, col), decide(at[3], row + 1, col + 1)};
-      uint32_t flags = 0;
-      for (uint32_t k = 0; k < 4; ++k) {
-        p.mask[at[k]] = m[k];
-        flags += m[k] & kMaskForeground;
+      const uint32_t i = 2 * cr * kWidth + 2 * cc, c = cr * kCellCols + cc;
+      uint32_t flags = kCellBusy;
+      if (quiet(i)) {
+        flags = quiet_cell(p, i, clear_age);
+        p.cell_depth[c] = 0;
+        if (flags) box->add(cc, cr);
       }
-      if ((m[0] | m[1] | m[2] | m[3]) & kMaskWasPerson) flags |= kCellWasPerson;
-      const uint32_t c = cr * kCellCols + cc;
       p.cell_flags[c] = static_cast<uint8_t>(flags);
-      if (flags) box->add(cc, cr);
-      p.cell_depth[c] =
-          static_cast<uint16_t>((flags & kCellCountMask) ? nearest_foreground(p, at, m) : 0);
     }
+  }
+  for (uint32_t c = 0; c < kCells; ++c) {
+    if (p.cell_flags[c] != kCellBusy) continue;
+    const uint32_t cr = pixel_row(c << 1), cc = c - cr * kCellCols;
+    const uint32_t row = 2 * cr, col = 2 * cc, i = row * kWidth + col;
+    const uint32_t at[4] = {i, i + 1, i + kWidth, i + kWidth + 1};
+    const uint8_t m[4] = {decide(at[0], row, col), decide(at[1], row, col + 1),
+                          decide(at[2], row + 1, col), decide(at[3], row + 1, col + 1)};
+    uint32_t flags = 0;
+    for (uint32_t k = 0; k < 4; ++k) {
+      p.mask[at[k]] = m[k];
+      flags += m[k] & kMaskForeground;
+    }
+    if ((m[0] | m[1] | m[2] | m[3]) & kMaskWasPerson) flags |= kCellWasPerson;
+    p.cell_flags[c] = static_cast<uint8_t>(flags);
+    p.cell_depth[c] =
+        static_cast<uint16_t>((flags & kCellCountMask) ? nearest_foreground(p, at, m) : 0);
+    if (flags) box->add(cc, cr);
   }
 }
 
 void learn(const ForegroundJob& j) {
   const Pixels p = pixels_of(j);
   const uint32_t margin = j.margin_mm;
-  by_cells(p, j.box, [&](uint32_t i, uint32_t, uint32_t) {
+  // Every pixel may grow the background: no cell is passed over.
+  const auto none = [](uint32_t) { return false; };
+  by_cells(p, j.box, true, none, [p, margin](uint32_t i, uint32_t, uint32_t) {
     const uint32_t z = p.depth[i], zp = p.previous[i];
     if (agree(z, zp, margin) && nearer(z, zp) > p.background[i]) {
       p.background[i] = static_cast<uint16_t>(nearer(z, zp));
@@ -90,7 +142,12 @@ void learn(const ForegroundJob& j) {
 
 void cut_by_source(const ForegroundJob& j) {
   const Pixels p = pixels_of(j);
-  by_cells(p, j.box, [&](uint32_t i, uint32_t, uint32_t) {
+  // No reading in the cell: nothing there (the ages are the background's, left alone).
+  const auto empty = [p](uint32_t i) {
+    const uint16_t* top = p.depth + i;
+    return (top[0] | top[1] | top[kWidth] | top[kWidth + 1]) == 0;
+  };
+  by_cells(p, j.box, false, empty, [p](uint32_t i, uint32_t, uint32_t) {
     return static_cast<uint8_t>(carried(p.mask[i]) | (p.depth[i] ? kMaskForeground : 0));
   });
 }
@@ -117,36 +174,44 @@ void cut_by_background(const ForegroundJob& j) {
     // floor(z g / 2^30) - offset < margin  <=>  z g < (margin + offset) 2^30.
     floor.limit_q30 = (int64_t{j.floor_margin_mm} + j.floor->offset_mm) * (int64_t{1} << 30);
   }
-  by_cells(p, j.box, [&](uint32_t i, uint32_t row, uint32_t col) {
-    const uint8_t last = carried(p.mask[i]);
-    const uint32_t z = p.depth[i];
-    uint32_t bg = p.background[i];
-    // bg - margin <= z <= bg + margin in one unsigned compare (below, it wraps past 2 margin):
-    // at the background (most of the room, most frames), nothing is foreground or learned.
-    // No reading (z = 0) is not foreground either.
-    if ((z + margin - bg <= 2 * margin && bg != 0) || z == 0) {
-      p.age[i] = 0;
-      return last;
-    }
-    const uint32_t zp = p.previous[i];
-    const bool stable = agree(z, zp, margin);
-    if (stable && bg != 0 && nearer(z, zp) > bg + margin) {
-      bg = nearer(z, zp);  // what stood here has gone
-      p.background[i] = static_cast<uint16_t>(bg);
-    }
-    bool fg = (bg == 0 || z + margin < bg) && !floor.below(z, row, col);
-    if (fg && stable) {
-      // The person's pixels age on slow ticks only: eight times slower.
-      if ((last == kMaskNone || slow_tick) && ++p.age[i] >= kAdoptFrames) {
-        p.background[i] = static_cast<uint16_t>(z);  // it stayed: part of the room now
-        p.age[i] = 0;
-        fg = false;
-      }
-    } else {
-      p.age[i] = 0;
-    }
-    return static_cast<uint8_t>(last | (fg ? kMaskForeground : 0));
-  });
+  // bg - margin <= z <= bg + margin in one unsigned compare (below, it wraps past 2 margin):
+  // at the background (most of the room, most frames), nothing is foreground or learned. No
+  // reading (z = 0) is not foreground either.
+  const auto still = [p, margin](uint32_t i) {
+    const uint32_t z = p.depth[i], bg = p.background[i];
+    return (z + margin - bg <= 2 * margin && bg != 0) || z == 0;
+  };
+  const auto quiet = [still](uint32_t i) {
+    return still(i) && still(i + 1) && still(i + kWidth) && still(i + kWidth + 1);
+  };
+  by_cells(p, j.box, true, quiet,
+           [p, margin, slow_tick, floor, still](uint32_t i, uint32_t row, uint32_t col) {
+             const uint8_t last = carried(p.mask[i]);
+             if (still(i)) {
+               p.age[i] = 0;
+               return last;
+             }
+             const uint32_t z = p.depth[i];
+             uint32_t bg = p.background[i];
+             const uint32_t zp = p.previous[i];
+             const bool stable = agree(z, zp, margin);
+             if (stable && bg != 0 && nearer(z, zp) > bg + margin) {
+               bg = nearer(z, zp);  // what stood here has gone
+               p.background[i] = static_cast<uint16_t>(bg);
+             }
+             bool fg = (bg == 0 || z + margin < bg) && !floor.below(z, row, col);
+             if (fg && stable) {
+               // The person's pixels age on slow ticks only: eight times slower.
+               if ((last == kMaskNone || slow_tick) && ++p.age[i] >= kAdoptFrames) {
+                 p.background[i] = static_cast<uint16_t>(z);  // it stayed: part of the room now
+                 p.age[i] = 0;
+                 fg = false;
+               }
+             } else {
+               p.age[i] = 0;
+             }
+             return static_cast<uint8_t>(last | (fg ? kMaskForeground : 0));
+           });
 }
 
 }  // namespace

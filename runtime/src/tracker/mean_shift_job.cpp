@@ -24,11 +24,25 @@ struct Pool {
   int32_t apart;  // 2 * radius
 };
 
+// The cube of half-side `half` around a point, as its lowest corner: -half <= v - c <= half
+// on an axis is one unsigned compare, 0 <= v - corner <= 2 half (corners lie within 2^21 of
+// the origin and votes within int16, so no difference leaves int32).
+struct Cube {
+  int32_t x, y, z;  // the corner
+  uint32_t side;    // 2 half
+  Cube(const Vec3Mm& c, int32_t half)
+      : x(c.x - half), y(c.y - half), z(c.z - half), side(2 * static_cast<uint32_t>(half)) {}
+  bool holds(const Vote& v) const {
+    return static_cast<uint32_t>(v.x - x) <= side && static_cast<uint32_t>(v.y - y) <= side &&
+           static_cast<uint32_t>(v.z - z) <= side;
+  }
+};
+
 // Farther than `apart` from `away` (a vote a pair's second search may read). Outside the
 // cube surely; inside it every |d| <= 2000, so the squares fit int32.
-bool outside(const Pool& p, const Vote& v) {
+bool outside(const Pool& p, const Cube& near, const Vote& v) {
+  if (!near.holds(v)) return true;
   const int32_t dx = v.x - p.away.x, dy = v.y - p.away.y, dz = v.z - p.away.z, a = p.apart;
-  if (dx > a || dx < -a || dy > a || dy < -a || dz > a || dz < -a) return true;
   return dx * dx + dy * dy + dz * dz > a * a;
 }
 
@@ -39,30 +53,61 @@ void add(Ball& b, const Vote& v) {
   b.z += int64_t{v.weight} * v.z;
 }
 
-template <bool kExcluding>
-void gather_list(const Pool& p, const Vote* votes, uint32_t count, const Vec3Mm& at, Ball& b) {
-  const int32_t r = p.radius, r2 = p.radius * p.radius;
-  for (uint32_t i = 0; i < count; ++i) {
-    const Vote& v = votes[i];
-    const int32_t dx = v.x - at.x, dy = v.y - at.y, dz = v.z - at.z;
-    // Each |d| <= 1000 once inside the cube, so the squares fit int32.
-    if (dx > r || dx < -r || dy > r || dy < -r || dz > r || dz < -r) continue;
-    if (dx * dx + dy * dy + dz * dz > r2) continue;
-    if (kExcluding && !outside(p, v)) continue;
-    add(b, v);
-  }
+// The votes near a point, copied out of the pool so that the next gathers read them alone:
+// every vote of the pool the search may read within `reach` (twice the radius) of `centre`
+// on every axis. A ball around a point within the radius of the centre on every axis holds
+// no vote farther than the reach from it, so a gather there finds in the copy exactly what
+// it would in the pool (the sums are of integers: their order does not matter). Mean shift's
+// later moves are short, so most of a climb's gathers read the copy, a few of the pool.
+struct Nearby {
+  Vote* votes;  // room for the pool's votes
+  uint32_t count;
+  bool valid;
+  Vec3Mm centre;
+};
+
+inline void add_if_inside(const Cube& cube, int32_t r2, const Vec3Mm& at, const Vote& v, Ball& b) {
+  if (!cube.holds(v)) return;
+  // Each |d| <= 1000 inside the cube, so the squares fit int32.
+  const int32_t dx = v.x - at.x, dy = v.y - at.y, dz = v.z - at.z;
+  if (dx * dx + dy * dy + dz * dz <= r2) add(b, v);
 }
 
-Ball gather(const Pool& p, const Vec3Mm& at) {
+// The ball at `at` from the pool, copying the votes within the reach of it into `nearby`.
+template <bool kExcluding>
+Ball gather_pool(const Pool& p, const Vec3Mm& at, Nearby& nearby) {
+  const int32_t r2 = p.radius * p.radius;
+  const Cube ball(at, p.radius), reach(at, 2 * p.radius), near(p.away, p.apart);
   Ball b;
+  uint32_t n = 0;
   for (uint32_t l = 0; l < 2; ++l) {
-    if (p.excluding) {
-      gather_list<true>(p, p.list[l], p.count[l], at, b);
-    } else {
-      gather_list<false>(p, p.list[l], p.count[l], at, b);
+    for (uint32_t i = 0; i < p.count[l]; ++i) {
+      const Vote& v = p.list[l][i];
+      if (!reach.holds(v) || (kExcluding && !outside(p, near, v))) continue;
+      nearby.votes[n++] = v;
+      add_if_inside(ball, r2, at, v, b);
     }
   }
+  nearby = {nearby.votes, n, true, at};
   return b;
+}
+
+bool same(const Vec3Mm& a, const Vec3Mm& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+Ball gather(const Pool& p, const Vec3Mm& at, Nearby& nearby) {
+  const Vec3Mm& c = nearby.centre;
+  const uint32_t r = static_cast<uint32_t>(p.radius);
+  if (nearby.valid && magnitude32(at.x - c.x) <= r && magnitude32(at.y - c.y) <= r &&
+      magnitude32(at.z - c.z) <= r) {
+    const int32_t r2 = p.radius * p.radius;
+    const Cube ball(at, p.radius);
+    Ball b;
+    for (uint32_t i = 0; i < nearby.count; ++i) add_if_inside(ball, r2, at, nearby.votes[i], b);
+    return b;
+  }
+  return p.excluding ? gather_pool<true>(p, at, nearby) : gather_pool<false>(p, at, nearby);
 }
 
 // num / den for a den that may reach 2^33 (a pair's two full lists): both halved until den
@@ -92,10 +137,6 @@ uint16_t share_q15(uint64_t part, uint64_t whole, uint32_t scale) {
   return static_cast<uint16_t>(q > 32768 ? 32768 : q);
 }
 
-bool same(const Vec3Mm& a, const Vec3Mm& b) {
-  return a.x == b.x && a.y == b.y && a.z == b.z;
-}
-
 bool near_any(const Vec3Mm* points, uint32_t n, const Vec3Mm& p, int32_t distance) {
   for (uint32_t i = 0; i < n; ++i) {
     const int32_t dx = points[i].x - p.x, dy = points[i].y - p.y, dz = points[i].z - p.z;
@@ -113,13 +154,13 @@ struct Mode {
   uint64_t total = 0;   // of the votes searched
 };
 
-Mode climb(const Pool& p, Vec3Mm at, uint32_t iterations) {
-  Ball b = gather(p, at);
+Mode climb(const Pool& p, Vec3Mm at, uint32_t iterations, Nearby& nearby) {
+  Ball b = gather(p, at, nearby);
   for (uint32_t step = 0; step < iterations && b.weight > 0; ++step) {
     const Vec3Mm next = mean_of(b);
     if (same(next, at)) break;
     at = next;
-    b = gather(p, at);
+    b = gather(p, at, nearby);
   }
   return {at, b.weight, 0};
 }
@@ -128,13 +169,16 @@ constexpr uint32_t kMaxHints = 2;
 
 // The densest mode of the pool: seeds the votes' weighted mean, the heaviest vote (the first
 // on a tie) and the hints; the most weight in its ball wins, the earlier seed on a tie.
-Mode find_mode(const Pool& p, uint32_t iterations, const Vec3Mm* const* hints, uint32_t hinted) {
+// `scratch` has room for the pool's votes.
+Mode find_mode(const Pool& p, uint32_t iterations, const Vec3Mm* const* hints, uint32_t hinted,
+               Vote* scratch) {
   Ball all;
   const Vote* heaviest = nullptr;
+  const Cube near(p.away, p.apart);
   for (uint32_t l = 0; l < 2; ++l) {
     for (uint32_t i = 0; i < p.count[l]; ++i) {
       const Vote& v = p.list[l][i];
-      if (p.excluding && !outside(p, v)) continue;
+      if (p.excluding && !outside(p, near, v)) continue;
       add(all, v);
       if (!heaviest || v.weight > heaviest->weight) heaviest = &v;
     }
@@ -146,10 +190,11 @@ Mode find_mode(const Pool& p, uint32_t iterations, const Vec3Mm* const* hints, u
   Mode best;
   Vec3Mm found[2 + kMaxHints];
   uint32_t climbed = 0;
+  Nearby nearby = {scratch, 0, false, {0, 0, 0}};
   for (uint32_t s = 0; s < n; ++s) {
     // A seed within an eighth of the bandwidth of a mode already found would climb to it.
     if (near_any(found, climbed, seeds[s], p.radius >> 3)) continue;
-    const Mode m = climb(p, seeds[s], iterations);
+    const Mode m = climb(p, seeds[s], iterations, nearby);
     found[climbed++] = m.at;
     if (s == 0 || m.weight > best.weight) best = m;
   }
@@ -167,7 +212,7 @@ JointMode single(const MeanShiftJob& j, uint32_t joint) {
                   0};
   const uint32_t hinted = (j.hinted >> joint) & 1u;
   const Vec3Mm* hint = hinted ? &j.hints[joint] : nullptr;
-  const Mode m = find_mode(p, j.iterations, &hint, hinted);
+  const Mode m = find_mode(p, j.iterations, &hint, hinted, j.nearby.data);
   JointMode out;
   if (m.total == 0) return out;
   out.position = m.at;
@@ -197,7 +242,7 @@ void paired(const MeanShiftJob& j, uint32_t a, uint32_t b) {
   uint32_t hinted = 0;
   if ((j.hinted >> a) & 1u) hints[hinted++] = &j.hints[a];
   if ((j.hinted >> b) & 1u) hints[hinted++] = &j.hints[b];
-  const Mode first = find_mode(p, j.iterations, hints, hinted);
+  const Mode first = find_mode(p, j.iterations, hints, hinted, j.nearby.data);
   JointMode m[2];
   if (first.total == 0) {
     j.modes[a] = j.modes[b] = JointMode{};
@@ -206,7 +251,7 @@ void paired(const MeanShiftJob& j, uint32_t a, uint32_t b) {
   m[0] = {first.at, share_q15(first.weight, first.total, 2)};
   p.excluding = true;
   p.away = first.at;
-  const Mode second = find_mode(p, j.iterations, hints, hinted);
+  const Mode second = find_mode(p, j.iterations, hints, hinted, j.nearby.data);
   if (second.total > 0) m[1] = {second.at, share_q15(second.weight, first.total, 2)};
   // The chain: the assignment nearer the two parents as placed this frame. A parent without
   // votes decides nothing (the first mode is then a's, and the skeleton step's last-frame
@@ -244,9 +289,9 @@ bool MeanShiftJob::Validate() const {
     }
   }
   return votes.data && capacity >= 1 && capacity <= 4096 &&
-         votes.size >= uint64_t{kJointCount} * capacity && lists.data &&
-         lists.size >= kJointCount && joints && iterations >= 1 &&
-         (hints.size == 0 || (hints.data && hints.size >= kJointCount)) &&
+         votes.size >= uint64_t{kJointCount} * capacity && nearby.data &&
+         nearby.size >= 2 * capacity && lists.data && lists.size >= kJointCount && joints &&
+         iterations >= 1 && (hints.size == 0 || (hints.data && hints.size >= kJointCount)) &&
          (hints.size != 0 || hinted == 0) && modes.data && modes.size >= kJointCount;
 }
 

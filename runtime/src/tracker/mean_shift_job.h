@@ -39,6 +39,7 @@ struct JointMode {
 struct MeanShiftJob {
   Span<const Vote> votes;  // kJointCount * capacity, joint-major
   uint32_t capacity = 0;
+  Span<Vote> nearby;                     // scratch: 2 * capacity
   Span<const VoteList> lists;            // kJointCount
   const TrackerJoint* joints = nullptr;  // kJointCount, validated: bandwidths, pairs, parents
   uint16_t iterations = 0;               // >= 1

@@ -38,6 +38,7 @@ void place_tracker_arrays(puppet_tracker* t, uint8_t* base) {
   t->cell_size = at<uint16_t>(base, w.cell_size);
   t->candidates = at<Candidate>(base, w.candidates);
   t->votes = at<Vote>(base, w.votes);
+  t->nearby = at<Vote>(base, w.nearby);
   t->floor_points = at<Vec3Mm>(base, w.floor_points);
 }
 

@@ -36,6 +36,7 @@ struct puppet_tracker {
   uint16_t* cell_size;
   puppet::rt::tracker::Candidate* candidates;
   puppet::rt::tracker::Vote* votes;
+  puppet::rt::tracker::Vote* nearby;
   puppet::rt::Vec3Mm* floor_points;
 
   // State (reset_tracker sets it).

@@ -41,6 +41,7 @@ TrackerLayout plan_tracker_workspace(const TrackerView& file) {
   const uint32_t cells_end = p.next;
   p.next = w.shared;
   w.votes = p.take(static_cast<uint32_t>(sizeof(Vote)) * kJointCount * s.vote_capacity);
+  w.nearby = p.take(static_cast<uint32_t>(sizeof(Vote)) * 2 * s.vote_capacity);
   w.total = p.next > cells_end ? p.next : cells_end;
   return w;
 }

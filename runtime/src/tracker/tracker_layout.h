@@ -9,7 +9,7 @@
 // and the person's depth image for the forest (far outside the person: the person step
 // rewrites only the cells it visits). The frame's scratch: one region that the foreground
 // and person steps' cells use first (with the floor fit's points, at the end of learning),
-// and the forest's votes then.
+// and the forest's votes then (with the copy mean shift makes of those near a point).
 #pragma once
 
 #include <stdint.h>
@@ -37,6 +37,7 @@ struct TrackerLayout {
   uint32_t candidates = 0;    //     Candidate[kMaxCandidates]
   uint32_t floor_points = 0;  //     the floor fit: Vec3Mm[kFloorPoints]
   uint32_t votes = 0;         //   the forest and mean shift: Vote[20 * vote_capacity]
+  uint32_t nearby = 0;        //     mean shift's votes near a point: Vote[2 * vote_capacity]
   uint32_t total = 0;
 };
 

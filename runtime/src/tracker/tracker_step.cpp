@@ -122,6 +122,7 @@ void place_joints(puppet_tracker& t, puppet_user_frame* user) {
   MeanShiftJob shift;
   shift.votes = {t.votes, size_t{kJointCount} * s.vote_capacity};
   shift.capacity = s.vote_capacity;
+  shift.nearby = {t.nearby, size_t{2} * s.vote_capacity};
   shift.lists = {t.lists, kJointCount};
   shift.joints = t.file.joints;
   shift.iterations = s.mean_shift_iterations;

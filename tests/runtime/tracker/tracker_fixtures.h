@@ -122,6 +122,7 @@ struct VoteLists {
   explicit VoteLists(std::uint32_t capacity = 64);
   std::uint32_t capacity;
   std::vector<rtk::Vote> votes;
+  std::vector<rtk::Vote> nearby;  // mean shift's scratch
   rtk::VoteList lists[20] = {};
   std::vector<rtk::TrackerJoint> joints = trainer::tracker::default_tracker_joints();
   rtk::JointMode modes[20];

@@ -42,7 +42,8 @@ puppet_user_frame Skeleton::step(const rtk::JointMode* modes) {
   return user;
 }
 
-VoteLists::VoteLists(std::uint32_t c) : capacity(c), votes(20 * std::size_t{c}) {}
+VoteLists::VoteLists(std::uint32_t c)
+    : capacity(c), votes(20 * std::size_t{c}), nearby(2 * std::size_t{c}) {}
 
 void VoteLists::add(int j, int n, int x, int y, int z, std::uint32_t w) {
   for (int i = 0; i < n; ++i) {
@@ -56,6 +57,7 @@ void VoteLists::run(const rt::Vec3Mm* hints, std::uint32_t hinted) {
   rtk::MeanShiftJob job;
   job.votes = {votes.data(), votes.size()};
   job.capacity = capacity;
+  job.nearby = {nearby.data(), nearby.size()};
   job.lists = {lists, 20};
   job.joints = joints.data();
   job.iterations = 8;
