@@ -16,8 +16,9 @@ namespace puppet::rt::tracker {
 struct DepthInputJob {
   const puppet_depth_image* image = nullptr;
   const uint16_t* nominal_raw_to_mm = nullptr;  // 2048: used when the image gives none
-  uint16_t min_mm = 0, max_mm = 0;              // 1 <= min_mm <= max_mm
+  uint16_t min_mm = 0, max_mm = 0;              // 1 <= min_mm <= max_mm <= 8000
   Span<uint16_t> out;                           // 320 * 240
+  Span<uint16_t> raw_keys;                      // scratch for RAW11: kRawValues + 1
 
   // The image is one the tracker takes (pixels given; 320 x 240 or 640 x 480; MM or RAW11
   // with a table; reserved 0; no unknown flag) and the output has room.

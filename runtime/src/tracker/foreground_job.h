@@ -34,6 +34,8 @@ namespace puppet::rt::tracker {
 constexpr uint8_t kAdoptFrames = 240;  // 8 s at 30 frames per second (the person's: 64 s)
 
 struct ForegroundJob {
+  // Depths (and so backgrounds) at most 8000 mm, the depth range's limit: the job tests four
+  // pixels at once in the lanes of a uint64_t (lanes.h), which the limit keeps apart.
   Span<const uint16_t> depth;     // this frame's working image (320 x 240 mm)
   Span<const uint16_t> previous;  // the last frame's
   Span<uint16_t> background;      // in/out
@@ -43,9 +45,9 @@ struct ForegroundJob {
   Span<uint16_t> cell_depth;      // out: kCells
   CellBox* box = nullptr;         // out: the cells with anything in them
   bool background_removed = false;
-  bool learning = false;   // one of the first background_frames frames
-  bool slow_tick = false;  // the person's pixels age this frame (every eighth frame)
-  uint16_t margin_mm = 0;
+  bool learning = false;              // one of the first background_frames frames
+  bool slow_tick = false;             // the person's pixels age this frame (every eighth frame)
+  uint16_t margin_mm = 0;             // 1..2000
   const FloorPlane* floor = nullptr;  // nullptr or not valid: no floor removal
   uint16_t floor_margin_mm = 0;
 

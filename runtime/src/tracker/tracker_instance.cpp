@@ -32,6 +32,7 @@ void place_tracker_arrays(puppet_tracker* t, uint8_t* base) {
   t->sample_pixel = at<uint32_t>(base, w.sample_pixel);
   t->sample_part = at<uint8_t>(base, w.sample_part);
   t->person_depth = at<uint16_t>(base, w.person_depth);
+  t->raw_keys = at<uint16_t>(base, w.raw_keys);
   t->cell_depth = at<uint16_t>(base, w.cell_depth);
   t->cell_flags = at<uint8_t>(base, w.cell_flags);
   t->cell_parent = at<uint16_t>(base, w.cell_parent);

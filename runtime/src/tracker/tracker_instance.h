@@ -30,6 +30,7 @@ struct puppet_tracker {
   uint32_t* sample_pixel;
   uint8_t* sample_part;
   uint16_t* person_depth;
+  uint16_t* raw_keys;
   uint16_t* cell_depth;
   uint8_t* cell_flags;
   uint16_t* cell_parent;

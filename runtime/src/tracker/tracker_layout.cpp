@@ -3,6 +3,7 @@
 #include "jobs/workspace_planner.h"
 #include "tracker/floor_plane.h"
 #include "tracker/person_job.h"
+#include "tracker/tracker_format.h"
 #include "tracker/tracker_instance.h"
 #include "tracker/votes.h"
 
@@ -31,6 +32,10 @@ TrackerLayout plan_tracker_workspace(const TrackerView& file) {
   w.sample_part = p.take(s.sample_pixels);
   w.person_depth = p.take(2 * kPixels);
   w.shared = p.next;
+  // The depth input is done with its keys before the foreground step writes the cells.
+  w.raw_keys = p.take(2 * (kRawValues + 1));
+  const uint32_t keys_end = p.next;
+  p.next = w.shared;
   w.cell_depth = p.take(2 * kCells);
   w.cell_flags = p.take(kCells);
   w.cell_parent = p.take(2 * kCells);
@@ -42,7 +47,8 @@ TrackerLayout plan_tracker_workspace(const TrackerView& file) {
   p.next = w.shared;
   w.votes = p.take(static_cast<uint32_t>(sizeof(Vote)) * kJointCount * s.vote_capacity);
   w.nearby = p.take(static_cast<uint32_t>(sizeof(Vote)) * 2 * s.vote_capacity);
-  w.total = p.next > cells_end ? p.next : cells_end;
+  const uint32_t votes_end = p.next > cells_end ? p.next : cells_end;
+  w.total = votes_end > keys_end ? votes_end : keys_end;
   return w;
 }
 

@@ -7,9 +7,10 @@
 // stability test reads both; the trace shows this one), the background and its adoption
 // ages, the mask, the samples and their parts (the trace shows them until the next step),
 // and the person's depth image for the forest (far outside the person: the person step
-// rewrites only the cells it visits). The frame's scratch: one region that the foreground
-// and person steps' cells use first (with the floor fit's points, at the end of learning),
-// and the forest's votes then (with the copy mean shift makes of those near a point).
+// rewrites only the cells it visits). The frame's scratch: one region that the depth input
+// uses first (its keys of RAW11 values), the foreground and person steps' cells then (with
+// the floor fit's points, at the end of learning), and the forest's votes last (with the
+// copy mean shift makes of those near a point).
 #pragma once
 
 #include <stdint.h>
@@ -30,6 +31,7 @@ struct TrackerLayout {
   uint32_t person_depth = 0;   // uint16[320 * 240]
   // The frame's scratch.
   uint32_t shared = 0;        // the region below, in turn:
+  uint32_t raw_keys = 0;      //   the depth input: uint16[kRawValues + 1]
   uint32_t cell_depth = 0;    //   the foreground and person steps: uint16[kCells]
   uint32_t cell_flags = 0;    //     uint8[kCells]
   uint32_t cell_parent = 0;   //     uint16[kCells]

@@ -35,6 +35,7 @@ DepthInputJob input_job(const puppet_tracker& t, const puppet_depth_image* image
   job.min_mm = t.file.settings->min_depth_mm;
   job.max_mm = t.file.settings->max_depth_mm;
   job.out = {out, kPixels};
+  job.raw_keys = {t.raw_keys, kRawValues + 1u};
   return job;
 }
 
