@@ -1,6 +1,7 @@
 #include "tracker/forest_job.h"
 
-#include "fixed/bits.h"
+#include <stddef.h>
+
 #include "tracker/tracker_math.h"
 
 namespace puppet::rt::tracker {
@@ -14,21 +15,27 @@ struct Pixel {
   int32_t scale_q16;         // probe_scale_q16 at its depth
 };
 
+// The person's depth image by rows: a probe's pixel is rows[row][col], one load to find the
+// row rather than a multiplication (the walk's probes are most of the forest's work).
+using Rows = const uint16_t* const*;
+
 // The depth a probe reads: the person's depth at p + o * scale (rounded), probe_far outside.
-inline int32_t probe(const uint16_t* depth, uint16_t far, const Pixel& p, const int16_t o[2]) {
+inline int32_t probe(Rows rows, uint16_t far, const Pixel& p, const int16_t o[2]) {
   // |o| <= 4000 and scale <= 327680: |o s| <= 1.32e9, and with the place below 2.1e7 the
-  // sums stay inside int32.
-  const auto col = static_cast<uint32_t>(shift_right_floor(o[0] * p.scale_q16 + p.col_q16, 16));
-  const auto row = static_cast<uint32_t>(shift_right_floor(o[1] * p.scale_q16 + p.row_q16, 16));
-  // Off the image to the left or above wraps past the width or height: one unsigned test.
+  // sums stay inside int32; in the target's own word they index the image with no widening.
+  const ptrdiff_t c = ptrdiff_t{o[0]} * p.scale_q16 + p.col_q16;
+  const ptrdiff_t r = ptrdiff_t{o[1]} * p.scale_q16 + p.row_q16;
+  // A non-negative place shifted is its floor; a negative one is off the image, and as an
+  // unsigned word it shifts to 2^15 or more, past the width and height: one unsigned test
+  // each, no shift of a negative number.
+  const size_t col = static_cast<size_t>(c) >> 16, row = static_cast<size_t>(r) >> 16;
   if ((col >= kWidth) | (row >= kHeight)) return far;
-  return depth[row * kWidth + col];
+  return rows[row][col];
 }
 
 // The leaf the sample reaches in one tree. The opened file's trees are in preorder with
 // every `next` inside its subtree, so the walk ends at a leaf within tree_depth steps.
-const TreeLeaf& walk(const TrackerView& f, const TreeEntry& tree, const uint16_t* depth,
-                     const Pixel& p) {
+const TreeLeaf& walk(const TrackerView& f, const TreeEntry& tree, Rows depth, const Pixel& p) {
   const TreeNode* nodes = f.nodes + tree.first_node;
   const uint16_t far = f.settings->probe_far_mm;
   const TreeNode* n = nodes;
@@ -54,34 +61,37 @@ uint8_t part_of(const TreeLeaf* const* reached, uint32_t trees) {
   return best;
 }
 
-void add_vote(const ForestJob& j, uint32_t joint, const Vote& v) {
-  VoteList& list = j.lists[joint];
-  Vote* buffer = j.votes.data + joint * j.capacity;
-  const uint32_t arrival = list.seen++;
-  if (arrival & list.keep_mask) return;
-  if (list.count == j.capacity) {
-    const uint32_t kept = (list.count + 1) >> 1;
-    for (uint32_t i = 1; i < kept; ++i) buffer[i] = buffer[2 * i];
-    list.count = kept;
-    list.keep_mask = 2 * list.keep_mask + 1;
-    if (arrival & list.keep_mask) return;
-  }
-  buffer[list.count++] = v;
+// A joint's list when full and another vote is to be kept: every second kept vote dropped
+// (votes.h). Whether the arrival is still kept is the caller's test, with the new mask.
+void thin(Vote* buffer, VoteList& list) {
+  const uint32_t kept = (list.count + 1) >> 1;
+  for (uint32_t i = 1; i < kept; ++i) buffer[i] = buffer[2 * i];
+  list.count = kept;
+  list.keep_mask = 2 * list.keep_mask + 1;
 }
 
+// The leaf's votes to their joints' lists, each made only when its list keeps it.
 void cast_votes(const ForestJob& j, const TreeLeaf& leaf, const Vec3Mm& surface, uint32_t area) {
   const JointVote* votes = j.file->votes + leaf.first_vote;
+  VoteList* lists = j.lists.data;
+  Vote* all = j.votes.data;
+  const uint32_t capacity = j.capacity;
   for (uint32_t k = 0; k < leaf.vote_count; ++k) {
     const JointVote& jv = votes[k];
-    Vote v;
+    VoteList& list = lists[jv.joint];
+    const uint32_t arrival = list.seen++;
+    if (arrival & list.keep_mask) continue;
+    Vote* buffer = all + jv.joint * capacity;
+    if (list.count == capacity) {
+      thin(buffer, list);
+      if (arrival & list.keep_mask) continue;
+    }
     // Surface points lie within 25.6 m and offsets within 4 m (the settings' and the votes'
     // checks): each sum fits int16.
-    v.x = static_cast<int16_t>(surface.x + jv.offset_mm[0]);
-    v.y = static_cast<int16_t>(surface.y + jv.offset_mm[1]);
-    v.z = static_cast<int16_t>(surface.z + jv.offset_mm[2]);
-    v.reserved = 0;
-    v.weight = jv.weight_q8 * area;
-    add_vote(j, jv.joint, v);
+    buffer[list.count++] = {static_cast<int16_t>(surface.x + jv.offset_mm[0]),
+                            static_cast<int16_t>(surface.y + jv.offset_mm[1]),
+                            static_cast<int16_t>(surface.z + jv.offset_mm[2]), 0,
+                            jv.weight_q8 * area};
   }
 }
 
@@ -108,6 +118,8 @@ bool ForestJob::Run() const {
   const TrackerSettings& s = *file->settings;
   const Camera camera = {s.focal_q16, s.center_x_q16, s.center_y_q16};
   const TreeLeaf* reached[kMaxTrees];
+  const uint16_t* rows[kHeight];
+  for (uint32_t row = 0; row < kHeight; ++row) rows[row] = person_depth.data + row * kWidth;
   for (size_t k = 0; k < samples.size; ++k) {
     const uint32_t index = samples[k];
     const int32_t row = static_cast<int32_t>(pixel_row(index));
@@ -115,7 +127,7 @@ bool ForestJob::Run() const {
     const uint32_t z = person_depth[index];
     const Pixel p = {col * 65536 + 32768, row * 65536 + 32768, probe_scale_q16(camera, z)};
     for (uint32_t t = 0; t < file->tree_count; ++t) {
-      reached[t] = &walk(*file, file->trees[t], person_depth.data, p);
+      reached[t] = &walk(*file, file->trees[t], rows, p);
     }
     parts[k] = part_of(reached, file->tree_count);
     const Vec3Mm surface = surface_point(camera, col, row, static_cast<int32_t>(z));
