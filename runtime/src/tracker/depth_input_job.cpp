@@ -69,14 +69,22 @@ void copy_full(const Millimetres& r, const uint16_t* in, uint16_t* out) {
   }
 }
 
-// One working row from the two image rows at `top`.
+// The working pixel of the 2 x 2 block at `top`.
+template <typename Reading>
+uint16_t halved(const Reading& r, const uint16_t* top) {
+  const uint16_t* bottom = top + 2u * kWidth;
+  const uint32_t a = nearest(r.key(top[0]), r.key(top[1]));
+  const uint32_t b = nearest(r.key(bottom[0]), r.key(bottom[1]));
+  return depth_of(nearest(a, b));
+}
+
+// One working row from the two image rows at `top`, four pixels a turn (the loop's own
+// instructions are a fifth of the work per pixel otherwise).
 template <typename Reading>
 void halve_row(const Reading& r, const uint16_t* top, uint16_t* o) {
-  const uint16_t* bottom = top + 2u * kWidth;
-  for (uint32_t col = 0; col < kWidth; ++col) {
-    const uint32_t a = nearest(r.key(top[2 * col]), r.key(top[2 * col + 1]));
-    const uint32_t b = nearest(r.key(bottom[2 * col]), r.key(bottom[2 * col + 1]));
-    o[col] = depth_of(nearest(a, b));
+  static_assert(kWidth % 4 == 0, "pixels in fours");
+  for (uint32_t col = 0; col < kWidth; col += 4) {
+    for (uint32_t k = 0; k < 4; ++k) o[col + k] = halved(r, top + 2 * (col + k));
   }
 }
 

@@ -54,41 +54,60 @@ void add(Ball& b, const Vote& v) {
 }
 
 // The votes near a point, copied out of the pool so that the next gathers read them alone:
-// every vote of the pool the search may read within `reach` (twice the radius) of `centre`
-// on every axis. A ball around a point within the radius of the centre on every axis holds
-// no vote farther than the reach from it, so a gather there finds in the copy exactly what
-// it would in the pool (the sums are of integers: their order does not matter). Mean shift's
-// later moves are short, so most of a climb's gathers read the copy, a few of the pool.
+// every vote of the pool the search may read within the reach (1.5 radii) of `centre` on
+// every axis. A ball around a point within the slack (half a radius) of the centre on every
+// axis holds no vote beyond the reach, so a gather there finds in the copy exactly what it
+// would in the pool. Mean shift's later moves are short, so most of a climb's gathers read
+// the copy, a few of the pool (a wider reach holds more votes than it saves gathers of the
+// pool, a narrower one the reverse; 1.5 radii took the fewest instructions). The copy keeps
+// the last ball gathered from it, each vote marked (Vote::reserved) when inside it, and the
+// next gather only adds the votes that came in and takes away those that left: the sums are
+// of integers, exact whatever their order.
 struct Nearby {
   Vote* votes;  // room for the pool's votes
   uint32_t count;
   bool valid;
   Vec3Mm centre;
+  Ball ball;  // of the votes marked
 };
 
-inline void add_if_inside(const Cube& cube, int32_t r2, const Vec3Mm& at, const Vote& v, Ball& b) {
-  if (!cube.holds(v)) return;
-  // Each |d| <= 1000 inside the cube, so the squares fit int32.
-  const int32_t dx = v.x - at.x, dy = v.y - at.y, dz = v.z - at.z;
-  if (dx * dx + dy * dy + dz * dz <= r2) add(b, v);
+int32_t slack(const Pool& p) {
+  return p.radius / 2;
 }
 
-// The ball at `at` from the pool, copying the votes within the reach of it into `nearby`.
+void take(Ball& b, const Vote& v) {
+  b.weight -= v.weight;
+  b.x -= int64_t{v.weight} * v.x;
+  b.y -= int64_t{v.weight} * v.y;
+  b.z -= int64_t{v.weight} * v.z;
+}
+
+// Within the ball of radius^2 r2 around `at`, for a vote within 2000 mm of it on every axis
+// (the squares fit int32).
+inline bool within(int32_t r2, const Vec3Mm& at, const Vote& v) {
+  const int32_t dx = v.x - at.x, dy = v.y - at.y, dz = v.z - at.z;
+  return dx * dx + dy * dy + dz * dz <= r2;
+}
+
+// The ball at `at` from the pool, copying the votes within the reach of it into `nearby`,
+// marked. Every copied vote lies within the reach (at most 1500 mm on every axis).
 template <bool kExcluding>
 Ball gather_pool(const Pool& p, const Vec3Mm& at, Nearby& nearby) {
   const int32_t r2 = p.radius * p.radius;
-  const Cube ball(at, p.radius), reach(at, 2 * p.radius), near(p.away, p.apart);
+  const Cube reach(at, p.radius + slack(p)), near(p.away, p.apart);
   Ball b;
   uint32_t n = 0;
   for (uint32_t l = 0; l < 2; ++l) {
     for (uint32_t i = 0; i < p.count[l]; ++i) {
       const Vote& v = p.list[l][i];
       if (!reach.holds(v) || (kExcluding && !outside(p, near, v))) continue;
-      nearby.votes[n++] = v;
-      add_if_inside(ball, r2, at, v, b);
+      Vote& copy = nearby.votes[n++];
+      copy = v;
+      copy.reserved = within(r2, at, v) ? 1 : 0;
+      if (copy.reserved) add(b, v);
     }
   }
-  nearby = {nearby.votes, n, true, at};
+  nearby = {nearby.votes, n, true, at, b};
   return b;
 }
 
@@ -98,16 +117,27 @@ bool same(const Vec3Mm& a, const Vec3Mm& b) {
 
 Ball gather(const Pool& p, const Vec3Mm& at, Nearby& nearby) {
   const Vec3Mm& c = nearby.centre;
-  const uint32_t r = static_cast<uint32_t>(p.radius);
-  if (nearby.valid && magnitude32(at.x - c.x) <= r && magnitude32(at.y - c.y) <= r &&
-      magnitude32(at.z - c.z) <= r) {
-    const int32_t r2 = p.radius * p.radius;
-    const Cube ball(at, p.radius);
-    Ball b;
-    for (uint32_t i = 0; i < nearby.count; ++i) add_if_inside(ball, r2, at, nearby.votes[i], b);
-    return b;
+  const uint32_t r = static_cast<uint32_t>(slack(p));
+  if (!nearby.valid || magnitude32(at.x - c.x) > r || magnitude32(at.y - c.y) > r ||
+      magnitude32(at.z - c.z) > r) {
+    return p.excluding ? gather_pool<true>(p, at, nearby) : gather_pool<false>(p, at, nearby);
   }
-  return p.excluding ? gather_pool<true>(p, at, nearby) : gather_pool<false>(p, at, nearby);
+  // `at` within the slack of the centre, the copy's votes within the reach of it: each
+  // within 2 radii (2000 mm) of `at`.
+  const int32_t r2 = p.radius * p.radius;
+  Ball& b = nearby.ball;
+  for (uint32_t i = 0; i < nearby.count; ++i) {
+    Vote& v = nearby.votes[i];
+    const uint16_t inside = within(r2, at, v) ? 1 : 0;
+    if (inside == v.reserved) continue;
+    v.reserved = inside;
+    if (inside) {
+      add(b, v);
+    } else {
+      take(b, v);
+    }
+  }
+  return b;
 }
 
 // num / den for a den that may reach 2^33 (a pair's two full lists): both halved until den
@@ -190,7 +220,7 @@ Mode find_mode(const Pool& p, uint32_t iterations, const Vec3Mm* const* hints, u
   Mode best;
   Vec3Mm found[2 + kMaxHints];
   uint32_t climbed = 0;
-  Nearby nearby = {scratch, 0, false, {0, 0, 0}};
+  Nearby nearby = {scratch, 0, false, {0, 0, 0}, Ball{}};
   for (uint32_t s = 0; s < n; ++s) {
     // A seed within an eighth of the bandwidth of a mode already found would climb to it.
     if (near_any(found, climbed, seeds[s], p.radius >> 3)) continue;

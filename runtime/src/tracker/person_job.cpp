@@ -45,14 +45,24 @@ uint32_t find(uint16_t* parent, uint32_t c) {
   return c;
 }
 
-void unite(uint16_t* parent, uint32_t a, uint32_t b) {
-  const uint32_t ra = find(parent, a), rb = find(parent, b);
-  if (ra < rb) parent[rb] = static_cast<uint16_t>(ra);
-  if (rb < ra) parent[ra] = static_cast<uint16_t>(rb);
-}
-
 bool joins(const Arrays& a, uint32_t c, uint32_t other) {
   return foreground_cell(a, other) && difference(a.cell_depth[c], a.cell_depth[other]) <= a.join;
+}
+
+// Cell c (not yet in any piece) joined to the pieces of its left and upper neighbours where
+// they join it: its root the smaller of theirs, the larger root under the smaller one.
+void join_cell(const Arrays& a, uint32_t c, bool left, bool up) {
+  uint32_t root = left ? find(a.parent, c - 1) : c;
+  if (up) {
+    const uint32_t other = find(a.parent, c - kCellCols);
+    if (root == c || other < root) {
+      if (root != c) a.parent[root] = static_cast<uint16_t>(other);
+      root = other;
+    } else if (root < other) {
+      a.parent[other] = static_cast<uint16_t>(root);
+    }
+  }
+  a.parent[c] = static_cast<uint16_t>(root);
 }
 
 void join_cells(const Arrays& a, const CellBox& box) {
@@ -61,9 +71,7 @@ void join_cells(const Arrays& a, const CellBox& box) {
       const uint32_t c = cr * kCellCols + cc;
       a.size[c] = 0;
       if (!foreground_cell(a, c)) continue;
-      a.parent[c] = static_cast<uint16_t>(c);
-      if (cc > 0 && joins(a, c, c - 1)) unite(a.parent, c, c - 1);
-      if (cr > 0 && joins(a, c, c - kCellCols)) unite(a.parent, c, c - kCellCols);
+      join_cell(a, c, cc > 0 && joins(a, c, c - 1), cr > 0 && joins(a, c, c - kCellCols));
     }
   }
   for (uint32_t cr = box.row_min; cr <= box.row_max; ++cr) {
@@ -181,15 +189,22 @@ int32_t choose(const PersonJob& j, uint32_t n) {
   return chosen;
 }
 
-// The bounds of the person's pixels as write_mask finds them.
+// The bounds of the person's pixels as write_mask finds them, a cell at a time: `inside` bit
+// k set when pixel k of cell (cc, cr) is the person's (k = 0, 1 the top row, 2, 3 the bottom;
+// k & 1 the right column).
 struct Bounds {
   uint32_t pixels = 0, col_min = kWidth, col_max = 0, row_min = kHeight, row_max = 0;
-  void add(uint32_t col, uint32_t row) {
-    ++pixels;
-    col_min = col < col_min ? col : col_min;
-    col_max = col > col_max ? col : col_max;
-    row_min = row < row_min ? row : row_min;
-    row_max = row > row_max ? row : row_max;
+  void add(uint32_t cc, uint32_t cr, uint32_t inside) {
+    static constexpr uint8_t kCount[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+    pixels += kCount[inside];
+    const uint32_t left = 2 * cc + ((inside & 0x5u) ? 0 : 1),
+                   right = 2 * cc + ((inside & 0xAu) ? 1 : 0);
+    const uint32_t top = 2 * cr + ((inside & 0x3u) ? 0 : 1),
+                   bottom = 2 * cr + ((inside & 0xCu) ? 1 : 0);
+    col_min = left < col_min ? left : col_min;
+    col_max = right > col_max ? right : col_max;
+    row_min = top < row_min ? top : row_min;
+    row_max = bottom > row_max ? bottom : row_max;
   }
 };
 
@@ -211,6 +226,7 @@ void write_mask(const PersonJob& j, const Arrays& a, const CellBox& box, int32_t
         continue;
       }
       const bool person_cell = a.parent[c] == root;
+      uint32_t inside = 0;
       for (uint32_t k = 0; k < 4; ++k) {
         const uint32_t p = top + (k >> 1) * kWidth + (k & 1);
         const uint32_t z = a.depth[p];
@@ -221,12 +237,13 @@ void write_mask(const PersonJob& j, const Arrays& a, const CellBox& box, int32_t
           if (person_cell && difference(z, a.cell_depth[c]) <= a.join) {
             m = kMaskPerson;
             person = static_cast<uint16_t>(z);
-            b.add(2 * cc + (k & 1), 2 * cr + (k >> 1));
+            inside |= 1u << k;
           }
         }
         a.mask[p] = m;
         a.person_depth[p] = person;
       }
+      if (inside) b.add(cc, cr, inside);
     }
   }
   PersonResult& r = *j.result;
