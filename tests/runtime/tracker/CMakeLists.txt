@@ -12,10 +12,12 @@ target_include_directories(puppet_tracker_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE
 # The writer before the runtime's objects (in puppet_tiny_model), which resolve its calls.
 target_link_libraries(puppet_tracker_fixtures PUBLIC puppet_tracker_file puppet_tiny_model
                                               Catch2::Catch2 PRIVATE puppet_desktop_options)
-foreach(part open damage input scene skeleton legs api)
+foreach(part open damage input scene skeleton legs api golden)
   puppet_add_test(test_runtime_tracker_${part} SOURCES test_tracker_${part}.cpp
                   LIBS puppet_tracker_fixtures)
 endforeach()
+puppet_add_test(test_runtime_tracker_golden_realdata SOURCES test_tracker_golden_realdata.cpp
+                LIBS puppet_tracker_fixtures REALDATA)
 # The cost per frame under callgrind (bench_tracker.cpp says how; prints figures, not a test).
 # It runs the runtime library itself, as a board gets it (freestanding flags, no sanitizers),
 # so it compiles the fixtures it needs rather than linking the sanitized copy.

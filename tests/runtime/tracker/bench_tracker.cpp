@@ -26,7 +26,6 @@
 #include <vector>
 
 #include "core/files.h"
-#include "depth/depth_maps.h"
 #include "tracker/open_tracker.h"
 #include "tracker_fixtures.h"
 
@@ -91,20 +90,7 @@ std::vector<Scene> counted_frames(const Args& a, std::uint16_t* flags) {
     return frames;
   }
   *flags = PUPPET_DEPTH_BACKGROUND_REMOVED;
-  const formats::DepthSequence d = formats::read_msr_depth_mat(a.msr);
-  const std::size_t n = std::size_t{d.width} * d.height;
-  for (int f = a.from; f < a.from + kFrames && static_cast<std::size_t>(f) < d.frame_count(); ++f) {
-    Scene s;
-    s.width = static_cast<int>(d.width);
-    s.height = static_cast<int>(d.height);
-    s.mm.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double z = d.values[static_cast<std::size_t>(f) * n + i] * 5.0;
-      s.mm[i] = static_cast<std::uint16_t>(z > 65535 ? 65535 : z + 0.5);
-    }
-    frames.push_back(s);
-  }
-  return frames;
+  return msr_scenes(a.msr, a.from, kFrames);
 }
 
 }  // namespace

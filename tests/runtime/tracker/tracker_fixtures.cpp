@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <random>
 
+#include "depth/depth_maps.h"
+
 namespace puppet::test::tracker {
 namespace {
 
@@ -215,6 +217,20 @@ puppet_depth_image depth_image(const std::uint16_t* pixels, int width, int heigh
 
 puppet_depth_image Scene::image(std::uint16_t flags) const {
   return depth_image(mm.data(), width, height, PUPPET_DEPTH_MM, flags);
+}
+
+std::vector<Scene> msr_scenes(const std::string& path, int from, int count) {
+  const formats::DepthSequence d = formats::read_msr_depth_mat(path);
+  std::vector<Scene> frames;
+  for (std::size_t f = static_cast<std::size_t>(from);
+       f < static_cast<std::size_t>(from + count) && f < d.frame_count(); ++f) {
+    Scene s;
+    s.width = static_cast<int>(d.width);
+    s.height = static_cast<int>(d.height);
+    s.mm = formats::msr_frame_mm(d, f, 5.0);
+    frames.push_back(s);
+  }
+  return frames;
 }
 
 RawScene raw11_doubled(const Scene& s, const std::uint16_t* table) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "puppet/tracker.h"
@@ -70,6 +71,11 @@ struct Scene {
   std::uint16_t at(int col, int row) const { return mm[row * width + col]; }
   puppet_depth_image image(std::uint16_t flags = 0) const;
 };
+
+// Frames [from, from + count) of an MSR Action3D depth map (clipped to the sequence), in
+// millimetres as formats reads them (5 mm per count, the recipes' mm_per_count): with
+// PUPPET_DEPTH_BACKGROUND_REMOVED, as the dataset has cut the background.
+std::vector<Scene> msr_scenes(const std::string& path, int from, int count);
 
 // A 320 x 240 scene as the Kinect v1's driver delivers it: 640 x 480 raw 11-bit disparity, each
 // working pixel a 2 x 2 block of the raw value whose entry in `table` (2048 entries, a tracker
