@@ -9,15 +9,23 @@
 #   puppet-train fit    on the sample project (Lop)
 #   puppet-bench-depth  the driver's packet parsing, frame assembly and unpacking against a
 #                       plain copy of the same packets' payloads (the same cold stream)
-# The Husky figures need ../shared/data; without it those rows say so. Raw outputs are kept
-# in out/bench/. Timings depend on the machine and what else it runs.
+#   bench_tracker       the tracker's instructions per frame (callgrind, inside the counted
+#                       frames' puppet_tracker_step): the worst-case forest on the drawn room,
+#                       in millimetres and as the driver's 640 x 480 raw 11-bit, and a trained
+#                       tracker on MSR Action3D depth; its file and workspace bytes
+#   puppet-train tracker fit models/tracker/kinect-v1.toml   the default tracker, timed (about
+#                       20 minutes: only with ../shared/data, and not with
+#                       PUPPET_BENCH_TRACKER_FIT=0; its rows then say skipped, and the trained
+#                       tracker on MSR depth is models/tracker/tiny.toml's, trained in seconds)
+# The Husky and MSR figures need ../shared/data; without it those rows say so. Raw outputs
+# are kept in out/bench/. Timings depend on the machine and what else it runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh --bench
 dir=build-bench
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DPUPPET_SANITIZE=OFF >/dev/null
 cmake --build "$dir" -j"$(nproc)" --target bench_runtime bench_matching bench_fit \
-  puppet-bench-depth puppet-make-sample puppet-train puppet-run >/dev/null
+  puppet-bench-depth puppet-make-sample puppet-train puppet-run bench_tracker >/dev/null
 out=out/bench
 rm -rf "$out" && mkdir -p "$out"
 have_data=0
@@ -31,6 +39,51 @@ fi
 "$dir/bin/puppet-bench-depth" >"$out/depth.txt" 2>&1
 "$dir/bin/puppet-make-sample" "$out/sample" >/dev/null
 "$dir/bin/puppet-train" fit "$out/sample/lop.toml" -o "$out/lop.puppet" >"$out/fit_sample.txt" 2>&1
+
+# The tracker: bench_tracker NAME ARGS... under callgrind, its figures in $out/tracker_NAME.*
+tracker_bench() {
+  local name=$1
+  shift
+  valgrind --tool=callgrind --toggle-collect=counted_step \
+    --callgrind-out-file="$out/callgrind.tracker_$name" "$dir/tests/bench_tracker" "$@" \
+    >"$out/tracker_$name.txt" 2>"$out/tracker_$name.err" || true
+}
+# tracker_per_frame NAME: the counted instructions over the counted frames, or n/a
+tracker_per_frame() {
+  local ir frames
+  ir=$(sed -n 's/.*Collected : \([0-9]*\).*/\1/p' "$out/tracker_$1.err" | head -n 1)
+  frames=$(sed -n 's/^counted frames: \([0-9]*\) .*/\1/p' "$out/tracker_$1.txt" | head -n 1)
+  if [ -n "$ir" ] && [ -n "$frames" ] && [ "$frames" -gt 0 ]; then
+    echo $((ir / frames))
+  else
+    echo "n/a"
+  fi
+}
+tracker_bench worst
+tracker_bench raw11 --raw11
+msr=../shared/data/depth/msr-action3d-full/a01_s09_e01_sdepth.mat
+fit_row="needs ../shared/data"
+trained=""
+if [ "$have_data" = 1 ]; then
+  if [ "${PUPPET_BENCH_TRACKER_FIT:-1}" = 0 ]; then
+    fit_row="skipped (PUPPET_BENCH_TRACKER_FIT=0)"
+  else
+    start=$(date +%s)
+    if "$dir/bin/puppet-train" tracker fit models/tracker/kinect-v1.toml -o "$out/kinect-v1.ptk" \
+      >"$out/fit_tracker.txt" 2>&1; then
+      took=$(($(date +%s) - start))
+      fit_row="$((took / 60)) min $((took % 60)) s"
+      trained=kinect-v1
+    else
+      fit_row="failed ($out/fit_tracker.txt)"
+    fi
+  fi
+  if [ -z "$trained" ]; then
+    "$dir/bin/puppet-train" tracker fit models/tracker/tiny.toml -o "$out/tiny.ptk" \
+      >"$out/fit_tracker_tiny.txt" 2>&1 && trained=tiny
+  fi
+  [ -n "$trained" ] && tracker_bench msr --file "$out/$trained.ptk" --msr "$msr"
+fi
 
 # first_match FILE SED-EXPRESSION: the first line's capture, or "n/a"
 pick() { local v; v=$(sed -n "$2" "$1" 2>/dev/null | head -n 1); echo "${v:-n/a}"; }
@@ -66,5 +119,27 @@ row "depth frame: + 11-bit unpacking, ratio to copying the payloads" \
   "$(pick "$out/depth.txt" 's/^parse + assemble + unpack 11-bit: .*(ratio \([0-9.]*\)).*/\1/p')" ""
 row "replayed depth stream, frames assembled per second" \
   "$(pick "$out/depth.txt" 's/.* = \([0-9]*\) frames\/s.*/\1/p')" ""
+row "tracker instructions per 320 x 240 frame, worst-case forest (callgrind)" \
+  "$(tracker_per_frame worst)" "<= 8000000"
+row "tracker instructions per frame, the same from 640 x 480 raw 11-bit (the driver's)" \
+  "$(tracker_per_frame raw11)" "<= 8000000"
+if [ -n "$trained" ]; then
+  row "tracker instructions per frame, $trained tracker on MSR Action3D depth" \
+    "$(tracker_per_frame msr)" "<= 8000000"
+else
+  row "tracker instructions per frame, a trained tracker on MSR Action3D depth" "$fit_row" "<= 8000000"
+fi
+kfile="skipped"
+[ "$have_data" = 1 ] || kfile="needs ../shared/data"
+[ "$trained" = kinect-v1 ] && kfile=$(pick "$out/tracker_msr.txt" 's/.*, file \([0-9]*\) bytes.*/\1/p')
+row "tracker file bytes (kinect-v1.toml)" "$kfile" "<= 8000000"
+if [ "$trained" = kinect-v1 ]; then
+  row "tracker workspace bytes (kinect-v1.toml)" \
+    "$(pick "$out/tracker_msr.txt" 's/.*, workspace \([0-9]*\) bytes.*/\1/p')" "<= 1048576"
+else
+  row "tracker workspace bytes (the default settings)" \
+    "$(pick "$out/tracker_worst.txt" 's/.*, workspace \([0-9]*\) bytes.*/\1/p')" "<= 1048576"
+fi
+row "tracker training, kinect-v1.toml (wall)" "$fit_row" "<= 20 min"
 echo
 echo "raw outputs: $out/"
