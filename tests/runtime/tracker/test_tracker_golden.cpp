@@ -104,12 +104,13 @@ TEST_CASE("golden: every output bit of the drawn room's raw frames, a person wal
 }
 
 TEST_CASE("the fingerprint sees one flipped bit of each output it holds") {
-  // One frame with a person (so that every part of the trace has something in it), its
-  // outputs copied, and each copy's one bit flipped: the fingerprint differs every time.
-  TrackerRun run(bytes_of(hand_tracker()));
-  Scene s;
-  s.box(150, 100, 169, 139, 2000);
-  const puppet_user_frame user = run.step(s.image(PUPPET_DEPTH_BACKGROUND_REMOVED));
+  // The golden frames up to one with the person (so that every part of the trace has something
+  // in it), its outputs copied, and each copy's one bit flipped: the fingerprint differs
+  // every time.
+  const TrackerContents c = hand_tracker();
+  TrackerRun run(bytes_of(c));
+  puppet_user_frame user{};
+  for (int f = 0; f <= 30; ++f) user = run.step(frame(f, c.depth_table.data()).image());
   const puppet_tracker_trace trace = run.trace();
   REQUIRE(trace.sampled_pixels > 0);
   const std::uint64_t base = fingerprint_step(user, trace);
