@@ -9,9 +9,9 @@
 namespace puppet::rt::tracker {
 
 struct Vote {
-  int16_t x, y, z;  // camera space, mm (within int16: tracker_format.h's bounds)
-  uint16_t reserved;
-  uint32_t weight;  // the leaf's weight_q8 times the pixel's area, (z^2 + 2^13) >> 14
+  int16_t x, y, z;    // camera space, mm (within int16: tracker_format.h's bounds)
+  uint16_t reserved;  // 0 as the forest writes it; mean shift's copy marks its ball's votes
+  uint32_t weight;    // the leaf's weight_q8 times the pixel's area, (z^2 + 2^13) >> 14
 };
 static_assert(sizeof(Vote) == 12, "a vote is 12 bytes in the workspace");
 
