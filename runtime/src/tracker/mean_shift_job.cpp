@@ -15,7 +15,7 @@ struct Ball {
 
 // The votes one search reads: a joint's list, or a pair's two lists read one after the other
 // (no copy); for a pair's second mode only the votes farther than `apart` from `away`; for a
-// joint within its parent's reach only the votes at most `reach` from `from`.
+// joint within its parent's reach only those at most `tether` from the parent.
 struct Pool {
   const Vote* list[2];
   uint32_t count[2];
@@ -23,23 +23,48 @@ struct Pool {
   bool excluding;
   Vec3Mm away;
   int32_t apart;  // 2 * radius
-  bool reaching = false;
-  Vec3Mm from = {0, 0, 0};
-  int32_t reach = 0;  // bone_max_mm + bandwidth_mm <= 3000
+  bool tethered = false;
+  Vec3Mm parent = {0, 0, 0};
+  int32_t tether = 0;  // bone_max_mm + bandwidth_mm <= 3000
 };
 
-// Farther than `a` from `c`. Outside the cube surely; inside it every |d| <= 3000, so the
-// squares fit int32.
-bool outside(const Vec3Mm& c, int32_t a, const Vote& v) {
-  const int32_t dx = v.x - c.x, dy = v.y - c.y, dz = v.z - c.z;
-  if (dx > a || dx < -a || dy > a || dy < -a || dz > a || dz < -a) return true;
+// The cube of half-side `half` around a point, as its lowest corner: -half <= v - c <= half
+// on an axis is one unsigned compare, 0 <= v - corner <= 2 half (corners lie within 2^21 of
+// the origin and votes within int16, so no difference leaves int32).
+struct Cube {
+  int32_t x, y, z;  // the corner
+  uint32_t side;    // 2 half
+  Cube(const Vec3Mm& c, int32_t half)
+      : x(c.x - half), y(c.y - half), z(c.z - half), side(2 * static_cast<uint32_t>(half)) {}
+  bool holds(const Vote& v) const {
+    return static_cast<uint32_t>(v.x - x) <= side && static_cast<uint32_t>(v.y - y) <= side &&
+           static_cast<uint32_t>(v.z - z) <= side;
+  }
+};
+
+// Farther than `apart` from `away` (a vote a pair's second search may read). Outside the
+// cube surely; inside it every |d| <= 2000, so the squares fit int32.
+bool outside(const Pool& p, const Cube& near, const Vote& v) {
+  if (!near.holds(v)) return true;
+  const int32_t dx = v.x - p.away.x, dy = v.y - p.away.y, dz = v.z - p.away.z, a = p.apart;
   return dx * dx + dy * dy + dz * dz > a * a;
 }
 
-// A vote the search may read (the pool's filters; none for most joints).
-bool admitted(const Pool& p, const Vote& v) {
-  if (p.excluding && !outside(p.away, p.apart, v)) return false;
-  return !p.reaching || !outside(p.from, p.reach, v);
+// The pool's filters as cubes made once a search.
+struct Filters {
+  Cube near;   // around `away`, half-side `apart`
+  Cube leash;  // around `parent`, half-side `tether`
+  explicit Filters(const Pool& p) : near(p.away, p.apart), leash(p.parent, p.tether) {}
+};
+
+// A vote the search may read. Within the leash's cube every |d| <= 3000, so the squares fit
+// int32.
+bool admitted(const Pool& p, const Filters& f, const Vote& v) {
+  if (p.excluding && !outside(p, f.near, v)) return false;
+  if (!p.tethered) return true;
+  if (!f.leash.holds(v)) return false;
+  const int32_t dx = v.x - p.parent.x, dy = v.y - p.parent.y, dz = v.z - p.parent.z;
+  return dx * dx + dy * dy + dz * dz <= p.tether * p.tether;
 }
 
 void add(Ball& b, const Vote& v) {
@@ -49,27 +74,90 @@ void add(Ball& b, const Vote& v) {
   b.z += int64_t{v.weight} * v.z;
 }
 
-template <bool kFiltered>
-void gather_list(const Pool& p, const Vote* votes, uint32_t count, const Vec3Mm& at, Ball& b) {
-  const int32_t r = p.radius, r2 = p.radius * p.radius;
-  for (uint32_t i = 0; i < count; ++i) {
-    const Vote& v = votes[i];
-    const int32_t dx = v.x - at.x, dy = v.y - at.y, dz = v.z - at.z;
-    // Each |d| <= 1000 once inside the cube, so the squares fit int32.
-    if (dx > r || dx < -r || dy > r || dy < -r || dz > r || dz < -r) continue;
-    if (dx * dx + dy * dy + dz * dz > r2) continue;
-    if (kFiltered && !admitted(p, v)) continue;
-    add(b, v);
-  }
+// The votes near a point, copied out of the pool so that the next gathers read them alone:
+// every vote of the pool the search may read within the reach (1.5 radii) of `centre` on
+// every axis. A ball around a point within the slack (half a radius) of the centre on every
+// axis holds no vote beyond the reach, so a gather there finds in the copy exactly what it
+// would in the pool. Mean shift's later moves are short, so most of a climb's gathers read
+// the copy, a few of the pool (a wider reach holds more votes than it saves gathers of the
+// pool, a narrower one the reverse; 1.5 radii took the fewest instructions). The copy keeps
+// the last ball gathered from it, each vote marked (Vote::reserved) when inside it, and the
+// next gather only adds the votes that came in and takes away those that left: the sums are
+// of integers, exact whatever their order.
+struct Nearby {
+  Vote* votes;  // room for the pool's votes
+  uint32_t count;
+  bool valid;
+  Vec3Mm centre;
+  Ball ball;  // of the votes marked
+};
+
+int32_t slack(const Pool& p) {
+  return p.radius / 2;
 }
 
-Ball gather(const Pool& p, const Vec3Mm& at) {
+void take(Ball& b, const Vote& v) {
+  b.weight -= v.weight;
+  b.x -= int64_t{v.weight} * v.x;
+  b.y -= int64_t{v.weight} * v.y;
+  b.z -= int64_t{v.weight} * v.z;
+}
+
+// Within the ball of radius^2 r2 around `at`, for a vote within 2000 mm of it on every axis
+// (the squares fit int32).
+inline bool within(int32_t r2, const Vec3Mm& at, const Vote& v) {
+  const int32_t dx = v.x - at.x, dy = v.y - at.y, dz = v.z - at.z;
+  return dx * dx + dy * dy + dz * dz <= r2;
+}
+
+// The ball at `at` from the pool, copying the votes within the reach of it into `nearby`,
+// marked. Every copied vote lies within the reach (at most 1500 mm on every axis).
+template <bool kFiltered>
+Ball gather_pool(const Pool& p, const Vec3Mm& at, Nearby& nearby) {
+  const int32_t r2 = p.radius * p.radius;
+  const Cube reach(at, p.radius + slack(p));
+  const Filters filters(p);
   Ball b;
+  uint32_t n = 0;
   for (uint32_t l = 0; l < 2; ++l) {
-    if (p.excluding || p.reaching) {
-      gather_list<true>(p, p.list[l], p.count[l], at, b);
+    for (uint32_t i = 0; i < p.count[l]; ++i) {
+      const Vote& v = p.list[l][i];
+      if (!reach.holds(v) || (kFiltered && !admitted(p, filters, v))) continue;
+      Vote& copy = nearby.votes[n++];
+      copy = v;
+      copy.reserved = within(r2, at, v) ? 1 : 0;
+      if (copy.reserved) add(b, v);
+    }
+  }
+  nearby = {nearby.votes, n, true, at, b};
+  return b;
+}
+
+bool same(const Vec3Mm& a, const Vec3Mm& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+Ball gather(const Pool& p, const Vec3Mm& at, Nearby& nearby) {
+  const Vec3Mm& c = nearby.centre;
+  const uint32_t r = static_cast<uint32_t>(slack(p));
+  if (!nearby.valid || magnitude32(at.x - c.x) > r || magnitude32(at.y - c.y) > r ||
+      magnitude32(at.z - c.z) > r) {
+    return p.excluding || p.tethered ? gather_pool<true>(p, at, nearby)
+                                     : gather_pool<false>(p, at, nearby);
+  }
+  // `at` within the slack of the centre, the copy's votes within the reach of it: each
+  // within 2 radii (2000 mm) of `at`.
+  const int32_t r2 = p.radius * p.radius;
+  Ball& b = nearby.ball;
+  for (uint32_t i = 0; i < nearby.count; ++i) {
+    Vote& v = nearby.votes[i];
+    const uint16_t inside = within(r2, at, v) ? 1 : 0;
+    if (inside == v.reserved) continue;
+    v.reserved = inside;
+    if (inside) {
+      add(b, v);
     } else {
-      gather_list<false>(p, p.list[l], p.count[l], at, b);
+      take(b, v);
     }
   }
   return b;
@@ -102,10 +190,6 @@ uint16_t share_q15(uint64_t part, uint64_t whole, uint32_t scale) {
   return static_cast<uint16_t>(q > 32768 ? 32768 : q);
 }
 
-bool same(const Vec3Mm& a, const Vec3Mm& b) {
-  return a.x == b.x && a.y == b.y && a.z == b.z;
-}
-
 bool near_any(const Vec3Mm* points, uint32_t n, const Vec3Mm& p, int32_t distance) {
   for (uint32_t i = 0; i < n; ++i) {
     const int32_t dx = points[i].x - p.x, dy = points[i].y - p.y, dz = points[i].z - p.z;
@@ -123,13 +207,13 @@ struct Mode {
   uint64_t total = 0;   // of the votes searched
 };
 
-Mode climb(const Pool& p, Vec3Mm at, uint32_t iterations) {
-  Ball b = gather(p, at);
+Mode climb(const Pool& p, Vec3Mm at, uint32_t iterations, Nearby& nearby) {
+  Ball b = gather(p, at, nearby);
   for (uint32_t step = 0; step < iterations && b.weight > 0; ++step) {
     const Vec3Mm next = mean_of(b);
     if (same(next, at)) break;
     at = next;
-    b = gather(p, at);
+    b = gather(p, at, nearby);
   }
   return {at, b.weight, 0};
 }
@@ -138,13 +222,16 @@ constexpr uint32_t kMaxHints = 2;
 
 // The densest mode of the pool: seeds the votes' weighted mean, the heaviest vote (the first
 // on a tie) and the hints; the most weight in its ball wins, the earlier seed on a tie.
-Mode find_mode(const Pool& p, uint32_t iterations, const Vec3Mm* const* hints, uint32_t hinted) {
+// `scratch` has room for the pool's votes.
+Mode find_mode(const Pool& p, uint32_t iterations, const Vec3Mm* const* hints, uint32_t hinted,
+               Vote* scratch) {
   Ball all;
   const Vote* heaviest = nullptr;
+  const Filters filters(p);
   for (uint32_t l = 0; l < 2; ++l) {
     for (uint32_t i = 0; i < p.count[l]; ++i) {
       const Vote& v = p.list[l][i];
-      if (!admitted(p, v)) continue;
+      if (!admitted(p, filters, v)) continue;
       add(all, v);
       if (!heaviest || v.weight > heaviest->weight) heaviest = &v;
     }
@@ -156,10 +243,11 @@ Mode find_mode(const Pool& p, uint32_t iterations, const Vec3Mm* const* hints, u
   Mode best;
   Vec3Mm found[2 + kMaxHints];
   uint32_t climbed = 0;
+  Nearby nearby = {scratch, 0, false, {0, 0, 0}, Ball{}};
   for (uint32_t s = 0; s < n; ++s) {
     // A seed within an eighth of the bandwidth of a mode already found would climb to it.
     if (near_any(found, climbed, seeds[s], p.radius >> 3)) continue;
-    const Mode m = climb(p, seeds[s], iterations);
+    const Mode m = climb(p, seeds[s], iterations, nearby);
     found[climbed++] = m.at;
     if (s == 0 || m.weight > best.weight) best = m;
   }
@@ -181,14 +269,14 @@ JointMode single(const MeanShiftJob& j, uint32_t joint) {
   if (r.flags & kJointWithinReach) {
     const JointMode& parent = j.modes[static_cast<size_t>(r.parent)];
     if (parent.confidence_q15 > 0) {
-      p.reaching = true;
-      p.from = parent.position;
-      p.reach = int32_t{r.bone_max_mm} + r.bandwidth_mm;
+      p.tethered = true;
+      p.parent = parent.position;
+      p.tether = int32_t{r.bone_max_mm} + r.bandwidth_mm;
     }
   }
   const uint32_t hinted = (j.hinted >> joint) & 1u;
   const Vec3Mm* hint = hinted ? &j.hints[joint] : nullptr;
-  const Mode m = find_mode(p, j.iterations, &hint, hinted);
+  const Mode m = find_mode(p, j.iterations, &hint, hinted, j.nearby.data);
   JointMode out;
   if (m.total == 0) return out;
   out.position = m.at;
@@ -218,7 +306,7 @@ void paired(const MeanShiftJob& j, uint32_t a, uint32_t b) {
   uint32_t hinted = 0;
   if ((j.hinted >> a) & 1u) hints[hinted++] = &j.hints[a];
   if ((j.hinted >> b) & 1u) hints[hinted++] = &j.hints[b];
-  const Mode first = find_mode(p, j.iterations, hints, hinted);
+  const Mode first = find_mode(p, j.iterations, hints, hinted, j.nearby.data);
   JointMode m[2];
   if (first.total == 0) {
     j.modes[a] = j.modes[b] = JointMode{};
@@ -227,7 +315,7 @@ void paired(const MeanShiftJob& j, uint32_t a, uint32_t b) {
   m[0] = {first.at, share_q15(first.weight, first.total, 2)};
   p.excluding = true;
   p.away = first.at;
-  const Mode second = find_mode(p, j.iterations, hints, hinted);
+  const Mode second = find_mode(p, j.iterations, hints, hinted, j.nearby.data);
   if (second.total > 0) m[1] = {second.at, share_q15(second.weight, first.total, 2)};
   // The chain: the assignment nearer the two parents as placed this frame. A parent without
   // votes decides nothing (the first mode is then a's, and the skeleton step's last-frame
@@ -273,9 +361,9 @@ bool MeanShiftJob::Validate() const {
     }
   }
   return votes.data && capacity >= 1 && capacity <= 4096 &&
-         votes.size >= uint64_t{kJointCount} * capacity && lists.data &&
-         lists.size >= kJointCount && joints && iterations >= 1 &&
-         (hints.size == 0 || (hints.data && hints.size >= kJointCount)) &&
+         votes.size >= uint64_t{kJointCount} * capacity && nearby.data &&
+         nearby.size >= 2 * capacity && lists.data && lists.size >= kJointCount && joints &&
+         iterations >= 1 && (hints.size == 0 || (hints.data && hints.size >= kJointCount)) &&
          (hints.size != 0 || hinted == 0) && modes.data && modes.size >= kJointCount;
 }
 

@@ -30,12 +30,14 @@ struct puppet_tracker {
   uint32_t* sample_pixel;
   uint8_t* sample_part;
   uint16_t* person_depth;
+  uint16_t* raw_keys;
   uint16_t* cell_depth;
   uint8_t* cell_flags;
   uint16_t* cell_parent;
   uint16_t* cell_size;
   puppet::rt::tracker::Candidate* candidates;
   puppet::rt::tracker::Vote* votes;
+  puppet::rt::tracker::Vote* nearby;
   puppet::rt::Vec3Mm* floor_points;
 
   // State (reset_tracker sets it).

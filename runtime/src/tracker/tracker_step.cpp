@@ -35,6 +35,7 @@ DepthInputJob input_job(const puppet_tracker& t, const puppet_depth_image* image
   job.min_mm = t.file.settings->min_depth_mm;
   job.max_mm = t.file.settings->max_depth_mm;
   job.out = {out, kPixels};
+  job.raw_keys = {t.raw_keys, kRawValues + 1u};
   return job;
 }
 
@@ -122,6 +123,7 @@ void place_joints(puppet_tracker& t, puppet_user_frame* user) {
   MeanShiftJob shift;
   shift.votes = {t.votes, size_t{kJointCount} * s.vote_capacity};
   shift.capacity = s.vote_capacity;
+  shift.nearby = {t.nearby, size_t{2} * s.vote_capacity};
   shift.lists = {t.lists, kJointCount};
   shift.joints = t.file.joints;
   shift.iterations = s.mean_shift_iterations;

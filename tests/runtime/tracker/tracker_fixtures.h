@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "puppet/tracker.h"
@@ -71,6 +72,21 @@ struct Scene {
   puppet_depth_image image(std::uint16_t flags = 0) const;
 };
 
+// Frames [from, from + count) of an MSR Action3D depth map (clipped to the sequence), in
+// millimetres as formats reads them (5 mm per count, the recipes' mm_per_count): with
+// PUPPET_DEPTH_BACKGROUND_REMOVED, as the dataset has cut the background.
+std::vector<Scene> msr_scenes(const std::string& path, int from, int count);
+
+// A 320 x 240 scene as the Kinect v1's driver delivers it: 640 x 480 raw 11-bit disparity, each
+// working pixel a 2 x 2 block of the raw value whose entry in `table` (2048 entries, a tracker
+// file's nominal one) is nearest its depth; 2047 (no reading) where it has none.
+struct RawScene {
+  std::vector<std::uint16_t> raw;
+  // PUPPET_DEPTH_RAW11 with no table of its own: the tracker reads it through its file's.
+  puppet_depth_image image(std::uint16_t flags = 0) const;
+};
+RawScene raw11_doubled(const Scene& s, const std::uint16_t* table);
+
 // A room as a Kinect 1 m above a flat floor, looking level, sees it: the floor, and a wall
 // at `wall_mm` (the depth of each pixel is where its ray meets the nearer of the two).
 Scene room(int camera_height_mm = 1000, int wall_mm = 3500);
@@ -112,6 +128,7 @@ struct VoteLists {
   explicit VoteLists(std::uint32_t capacity = 64);
   std::uint32_t capacity;
   std::vector<rtk::Vote> votes;
+  std::vector<rtk::Vote> nearby;  // mean shift's scratch
   rtk::VoteList lists[20] = {};
   std::vector<rtk::TrackerJoint> joints = trainer::tracker::default_tracker_joints();
   rtk::JointMode modes[20];
@@ -120,6 +137,15 @@ struct VoteLists {
   void add(int j, int n, int x, int y, int z, std::uint32_t w);
   void run(const rt::Vec3Mm* hints = nullptr, std::uint32_t hinted = 0);  // requires it to run
 };
+
+// FNV-1a 64 over every output bit of a step, continuing from `hash`: the user frame (each
+// joint's position and tracking state, user_present) and the trace (the working image, the
+// mask, the person's and the samples' counts and the grid's stride, each sample's pixel and
+// part, mean shift's joints and their confidences, person_found, swapped). Numbers go in as
+// their little-endian bytes, so a fingerprint is the same on every target.
+constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ull;
+std::uint64_t fingerprint_step(const puppet_user_frame& user, const puppet_tracker_trace& trace,
+                               std::uint64_t hash = kFnvOffset);
 
 // The mask value at (col, row) of the last step.
 int mask_at(const puppet_tracker_trace& t, int col, int row);
