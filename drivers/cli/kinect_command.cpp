@@ -1,4 +1,5 @@
-// `puppet-run kinect ...`: list, info, tilt, led, accel, record-depth, snapshot, stream.
+// `puppet-run kinect ...`: list, info, tilt, led, accel, record-depth, snapshot, stream (and
+// record, in kinect_record_command.cpp).
 // Reference: docs/drivers/kinect.md ("puppet-run kinect").
 #include <cstdio>
 #include <memory>
@@ -226,14 +227,10 @@ void add_kinect(CLI::App& app, int& exit_code) {
   // Every subcommand runs through here: one place turns errors into messages and exit codes.
   auto run = [&exit_code, options](std::function<void(KinectSession&)> body) {
     return [&exit_code, options, body] {
-      try {
+      exit_code = exit_code_of("puppet-run kinect", [&] {
         KinectSession session(*options);
         body(session);
-        exit_code = kOk;
-      } catch (const KinectCliError& e) {
-        std::fprintf(stderr, "puppet-run kinect: %s\n", e.what());
-        exit_code = e.code;
-      }
+      });
     };
   };
 
@@ -283,6 +280,8 @@ void add_kinect(CLI::App& app, int& exit_code) {
   record->add_option("--frames", stream->frames, "stop after N frames (default: until Ctrl-C)");
   add_stream_flags(record);
   record->callback(run([stream](KinectSession& s) { run_record(s, *stream); }));
+
+  add_kinect_record(*kinect, options, exit_code);
 
   auto* snapshot = kinect->add_subcommand("snapshot", "save one depth frame as a colour PNG");
   snapshot->add_option("FILE", stream->file, "output .png")->required();

@@ -1,6 +1,7 @@
 #include "kinect_session.h"
 
 #include <chrono>
+#include <cstdio>
 
 #include "kinect/kinect_error.h"
 #include "kinect/sim/simulated_kinect.h"
@@ -112,6 +113,16 @@ void rethrow_explained(const std::exception_ptr& error) {
     throw KinectCliError(kError, e.what());
   } catch (const KinectCliError&) {
     throw;
+  }
+}
+
+int exit_code_of(const char* program, const std::function<void()>& body) {
+  try {
+    body();
+    return kOk;
+  } catch (const KinectCliError& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return e.code;
   }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 #include <thread>
@@ -61,6 +62,10 @@ class KinectSession {
   std::atomic<bool> closing_{false};
   std::thread replugger_;
 };
+
+// Runs `body` and returns its exit code: kOk, or a KinectCliError's code after its message on
+// stderr behind `program` ("puppet-run kinect"). Every other exception goes on to main.
+int exit_code_of(const char* program, const std::function<void()>& body);
 
 // Runs `body` and turns the driver's exceptions into KinectCliError with advice.
 template <typename F>

@@ -20,6 +20,21 @@ int tracked(const puppet_user_frame& user) {
   return n;
 }
 
+class CharacterSink : public TrackedFrameSink {
+ public:
+  CharacterSink(CharacterRun& run, int steps) : run_(run), steps_(steps) {}
+  void take(const puppet_user_frame& user, std::uint64_t number, double time_s) override {
+    for (int s = 0; s < steps_; ++s) run_.step(user);
+    run_.emit(static_cast<std::uint32_t>(number), time_s);
+  }
+  void finish() override { run_.finish(); }
+  std::string status() const override { return run_.class_name(); }
+
+ private:
+  CharacterRun& run_;
+  int steps_;
+};
+
 }  // namespace
 
 int steps_per_depth_frame(double nominal_fps) {
@@ -29,6 +44,13 @@ int steps_per_depth_frame(double nominal_fps) {
 
 LiveResult run_live_loop(io::DepthFeed& feed, io::TrackerSession& tracker, CharacterRun& run,
                          const LiveOptions& options, const std::atomic<bool>& stop) {
+  CharacterSink sink(run, steps_per_depth_frame(feed.nominal_fps()));
+  return run_tracked_loop(feed, tracker, sink, options, stop);
+}
+
+LiveResult run_tracked_loop(io::DepthFeed& feed, io::TrackerSession& tracker,
+                            TrackedFrameSink& sink, const LiveOptions& options,
+                            const std::atomic<bool>& stop) {
   LiveResult r;
   r.steps_per_frame = steps_per_depth_frame(feed.nominal_fps());
   const bool pace = options.realtime && !feed.live();
@@ -57,18 +79,17 @@ LiveResult run_live_loop(io::DepthFeed& feed, io::TrackerSession& tracker, Chara
     const auto start = Clock::now();
     const puppet_user_frame user = tracker.step(depth);
     tracking += Clock::now() - start;
-    for (int s = 0; s < r.steps_per_frame; ++s) run.step(user);
-    run.emit(static_cast<std::uint32_t>(r.frames), t);
+    sink.take(user, r.frames, t);
 
     const int joints = user.user_present ? tracked(user) : 0;
     r.with_user += user.user_present ? 1 : 0;
     r.tracked_joints += static_cast<std::uint64_t>(joints);
     r.dropped += depth.dropped_before;
     ++r.frames;
-    status.update(r.frames, joints, run.class_name(), r.dropped);
+    status.update(r.frames, joints, sink.status(), r.dropped);
   }
   r.interrupted = stop;
-  run.finish();  // an interrupted run writes its files whole, as a finished one does
+  sink.finish();  // an interrupted run writes its files whole, as a finished one does
   if (r.frames > 0) {
     r.tracker_ms =
         std::chrono::duration<double, std::milli>(tracking).count() / static_cast<double>(r.frames);

@@ -1,7 +1,8 @@
 // The live loop: depth frames from a feed (a depth file, a sensor: io/depth_feed.h) through
-// the tracker (io/tracker_session.h) and the puppet runtime to every sink, one output frame
-// per depth frame, until the feed ends or Ctrl-C. `puppet-run MODEL --depth DEPTH` and
-// `puppet-run MODEL --kinect` are this loop over different feeds.
+// the tracker (io/tracker_session.h) to what takes the users (the puppet runtime and its
+// sinks, or a recording), one user per depth frame, until the feed ends or Ctrl-C.
+// `puppet-run MODEL --depth DEPTH`, `puppet-run MODEL --kinect` and `puppet-run kinect record`
+// are this loop over different feeds and takers.
 #pragma once
 
 #include <atomic>
@@ -17,6 +18,19 @@ namespace puppet::drivers::cli {
 struct LiveOptions {
   bool realtime = false;         // a file's frames sent at their own times (a sensor paces itself)
   std::uint64_t max_frames = 0;  // 0: until the feed ends
+};
+
+// What the loop hands each tracked depth frame to.
+class TrackedFrameSink {
+ public:
+  virtual ~TrackedFrameSink() = default;
+  // Depth frame `number` (from 0) of the feed, `time_s` after its first frame (never less
+  // than the frame before's), and the user the tracker found in it.
+  virtual void take(const puppet_user_frame& user, std::uint64_t number, double time_s) = 0;
+  // After the last frame, interrupted or not: an interrupted run ends as a finished one.
+  virtual void finish() = 0;
+  // What the status line shows in its class column ("" for none).
+  virtual std::string status() const = 0;
 };
 
 struct LiveResult {
@@ -35,6 +49,13 @@ struct LiveResult {
 // a replay at the model's rate would, and the last step goes out.
 int steps_per_depth_frame(double nominal_fps);
 
+// The loop itself: every frame of the feed through the tracker to `sink`.
+LiveResult run_tracked_loop(io::DepthFeed& feed, io::TrackerSession& tracker,
+                            TrackedFrameSink& sink, const LiveOptions& options,
+                            const std::atomic<bool>& stop);
+
+// The loop to the runtime and its sinks: each frame's user stepped steps_per_frame times and
+// the last step emitted as output frame `number` at the frame's time.
 LiveResult run_live_loop(io::DepthFeed& feed, io::TrackerSession& tracker, CharacterRun& run,
                          const LiveOptions& options, const std::atomic<bool>& stop);
 

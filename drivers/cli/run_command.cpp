@@ -26,10 +26,8 @@
 #include "command.h"
 #include "inputs/inputs.h"
 #include "interrupt.h"
-#include "io/sensor_feed.h"
 #include "io/tracker_session.h"
-#include "kinect/kinect_depth_source.h"
-#include "kinect_session.h"
+#include "kinect_feed.h"
 #include "live_loop.h"
 #include "runtime_frames.h"
 
@@ -86,7 +84,7 @@ int run_depth(const RunArgs& a) {
 }
 
 // The loop over a Kinect: a real one through libusb, or with --simulate the simulated one on
-// the replay bus playing a depth file as its USB traffic (io/simulated_sensor_frames.h).
+// the replay bus playing a depth file as its USB traffic (kinect_feed.h).
 void run_kinect(const RunArgs& a) {
   CharacterRun run(a.model, a.sinks);
   io::TrackerSession tracker(a.tracker);
@@ -94,56 +92,20 @@ void run_kinect(const RunArgs& a) {
   k.simulate = !a.simulate.empty();
   k.simulate_depth = a.simulate;
   k.mm_per_count = a.mm_per_count;
-  KinectSession session(k);
-  session.unit();  // a clear "no Kinect" before anything opens
-  kinect::LiveSourceOptions live;
-  live.notice = [](const std::string& m) { std::fprintf(stderr, "puppet-run: %s\n", m.c_str()); };
-  std::unique_ptr<kinect::KinectDepthSource> source;
-  explain_errors(
-      [&] { source = std::make_unique<kinect::KinectDepthSource>(session.bus(), live); });
-  io::SensorFeed feed(*source);
-  run.open_files(feed.nominal_fps());
+  KinectFeed kinect(k);
+  run.open_files(kinect.feed().nominal_fps());
   LiveResult r;
   {
     const InterruptGuard interrupt;
-    r = run_live_loop(feed, tracker, run, LiveOptions{}, interrupt.flag());
+    r = run_live_loop(kinect.feed(), tracker, run, LiveOptions{}, interrupt.flag());
   }
-  const kinect::LiveSourceStats stats = source->stats();
-  source->stop();
+  kinect.stop();
   if (r.interrupted) {
     std::fprintf(stderr, "puppet-run: interrupted after %llu depth frames; outputs written\n",
                  static_cast<unsigned long long>(r.frames));
   }
-  print_live_summary(r, feed.nominal_fps(), run);
-  std::printf("sensor: %llu frames dropped incomplete, %llu for a slow loop, %llu packets lost\n",
-              static_cast<unsigned long long>(stats.assembler.frames_dropped),
-              static_cast<unsigned long long>(stats.dropped_slow_consumer),
-              static_cast<unsigned long long>(stats.assembler.lost));
-  if (r.interrupted) return;
-  const io::SimulatedSensorFrames* simulated = session.simulated_depth();
-  if (simulated && !simulated->error().empty()) throw KinectCliError(kError, simulated->error());
-  // The simulated camera's traffic ends with its file: the run's normal end.
-  if (simulated && !source->disconnected()) {
-    std::printf(
-        "simulated Kinect: %zu frames of an empty room, then %zu of %s, each sent %d "
-        "times\n",
-        simulated->lead_in(), simulated->file_frames(), a.simulate.c_str(), simulated->repeats());
-    return;
-  }
-  if (source->disconnected()) {
-    throw KinectCliError(kUnplugged, r.end_reason);
-  }
-  throw KinectCliError(kError, r.end_reason);
-}
-
-int run_kinect_explained(const RunArgs& a) {
-  try {
-    run_kinect(a);
-    return kOk;
-  } catch (const KinectCliError& e) {
-    std::fprintf(stderr, "puppet-run: %s\n", e.what());
-    return e.code;
-  }
+  print_live_summary(r, kinect.feed().nominal_fps(), run);
+  kinect.finish(r);
 }
 
 }  // namespace
@@ -197,7 +159,7 @@ void add_run(CLI::App& app, int& exit_code) {
           "puppet-run MODEL RECORDING: --out OUT or --osc HOST:PORT (or both)");
     }
     if (a.kinect) {
-      exit_code = run_kinect_explained(a);
+      exit_code = exit_code_of("puppet-run", [&] { run_kinect(a); });
       return;
     }
     exit_code = a.depth.empty() ? run_recording(a) : run_depth(a);

@@ -39,19 +39,11 @@ int run_track(const TrackArgs& a) {
   } else {
     formats::write_recording(a.out, r);
   }
-  std::size_t present = 0, tracked = 0;
-  for (const formats::UserFrame& f : r.frames) {
-    bool any = false;
-    for (formats::TrackingState s : f.state) {
-      any = any || s != formats::TrackingState::NotTracked;
-      tracked += s == formats::TrackingState::Tracked ? 1 : 0;
-    }
-    present += any ? 1 : 0;
-  }
+  const io::UserCounts users = io::count_users(r);
   std::printf(
       "%s: %zu depth frames -> %zu user frames, a user in %zu, %.1f joints tracked per frame\n",
-      a.out.c_str(), r.frames.size(), r.frames.size(), present,
-      r.frames.empty() ? 0.0 : static_cast<double>(tracked) / static_cast<double>(r.frames.size()));
+      a.out.c_str(), r.frames.size(), r.frames.size(), users.present,
+      users.tracked_per_frame(r.frames.size()));
   return 0;
 }
 

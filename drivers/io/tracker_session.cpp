@@ -57,6 +57,19 @@ formats::UserFrame user_frame_of(const puppet_user_frame& frame, double time_s) 
   return f;
 }
 
+UserCounts count_users(const formats::Recording& r) {
+  UserCounts c;
+  for (const formats::UserFrame& f : r.frames) {
+    bool any = false;
+    for (formats::TrackingState s : f.state) {
+      any = any || s != formats::TrackingState::NotTracked;
+      c.tracked += s == formats::TrackingState::Tracked ? 1 : 0;
+    }
+    c.present += any ? 1 : 0;
+  }
+  return c;
+}
+
 formats::Recording track_depth_file(TrackerSession& tracker, DepthFileInput& depth,
                                     const std::string& tracker_path) {
   formats::Recording r;

@@ -45,6 +45,16 @@ formats::UserFrame user_frame_of(const puppet_user_frame& frame, double time_s);
 
 namespace puppet::drivers::io {
 
+// A tracked recording's frames with a user (a joint tracked or inferred) and its joints
+// tracked, summed over the frames: what `track` and `kinect record` print.
+struct UserCounts {
+  std::size_t present = 0, tracked = 0;
+  double tracked_per_frame(std::size_t frames) const {
+    return frames == 0 ? 0.0 : static_cast<double>(tracked) / static_cast<double>(frames);
+  }
+};
+UserCounts count_users(const formats::Recording& r);
+
 // Every frame of a depth file through the tracker, from a fresh start: the user frames as a
 // Kinect v1 recording at the depth's own times (metadata: "source", "tracker").
 formats::Recording track_depth_file(TrackerSession& tracker, DepthFileInput& depth,

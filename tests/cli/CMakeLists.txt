@@ -23,12 +23,20 @@ add_dependencies(test_cli_run_osc puppet-run)
 # loopback, with models/tracker/tiny.toml's tracker trained in the test; Ctrl-C; --realtime;
 # refusals.
 puppet_add_test(test_cli_run_depth SOURCES test_cli_run_depth.cpp cli_runner.cpp osc_receiver.cpp
-                run_inputs.cpp
+                run_inputs.cpp tiny_tracker.cpp
                 LIBS puppet_formats puppet_tiny_model puppet_osc_decode Threads::Threads
                 LABELS drivers REALDATA)
 target_compile_definitions(test_cli_run_depth PRIVATE
   PUPPET_TINY_TRACKER_RECIPE="${PROJECT_SOURCE_DIR}/models/tracker/tiny.toml")
 add_dependencies(test_cli_run_depth puppet-run puppet-train)
+# puppet-run kinect record --simulate DEPTH: the simulated Kinect playing MSR depth through the
+# tiny tracker into a user recording; the countdown, --seconds, --label, Ctrl-C, refusals.
+puppet_add_test(test_cli_kinect_record SOURCES test_cli_kinect_record.cpp cli_runner.cpp
+                tiny_tracker.cpp
+                LIBS puppet_formats LABELS drivers REALDATA)
+target_compile_definitions(test_cli_kinect_record PRIVATE
+  PUPPET_TINY_TRACKER_RECIPE="${PROJECT_SOURCE_DIR}/models/tracker/tiny.toml")
+add_dependencies(test_cli_kinect_record puppet-run puppet-train)
 puppet_add_test(test_cli_run_realdata SOURCES test_cli_run_realdata.cpp cli_runner.cpp
                 LIBS puppet_training_fixtures REALDATA)
 add_dependencies(test_cli_run_realdata puppet-train puppet-run)

@@ -23,6 +23,7 @@
 #include "run_inputs.h"
 #include "test_paths.h"
 #include "tiny_model.h"
+#include "tiny_tracker.h"
 
 using namespace puppet;
 using puppet::test::run_tool;
@@ -39,25 +40,11 @@ struct Inputs {
   std::size_t frames = 0;
 };
 
-// The tracker of models/tracker/tiny.toml, trained once per test process by puppet-train
-// (two seconds): small, but it places arms, so the character moves with the person.
-const std::string& tiny_tracker() {
-  static const std::string path = [] {
-    const std::string p = test::scratch_dir("cli_run_depth_tracker") + "/tiny.ptk";
-    const test::RunResult fit =
-        run_tool("puppet-train", {"tracker", "fit", PUPPET_TINY_TRACKER_RECIPE, "-o", p});
-    INFO(fit.out << fit.err);
-    REQUIRE(fit.exit_code == 0);
-    return p;
-  }();
-  return path;
-}
-
 // The tiny model, the tiny tracker and a real depth file: the runtime gets its user from
 // the tracker, not from a file.
 Inputs inputs(const std::string& name) {
   Inputs in;
-  in.tracker = tiny_tracker();
+  in.tracker = test::tiny_tracker("cli_run_depth_tracker");
   in.dir = test::scratch_dir(name);
   in.model = test::write_model_file(in.dir, test::tiny_model(), "tiny.puppet");
   in.depth = test::shared_data(kDepth);

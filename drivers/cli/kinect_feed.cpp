@@ -1,0 +1,42 @@
+#include "kinect_feed.h"
+
+#include <cstdio>
+
+namespace puppet::drivers::cli {
+
+KinectFeed::KinectFeed(const KinectOptions& options) : options_(options), session_(options) {
+  session_.unit();  // a clear "no Kinect" before anything opens
+  kinect::LiveSourceOptions live;
+  live.notice = [](const std::string& m) { std::fprintf(stderr, "puppet-run: %s\n", m.c_str()); };
+  explain_errors(
+      [&] { source_ = std::make_unique<kinect::KinectDepthSource>(session_.bus(), live); });
+  feed_ = std::make_unique<io::SensorFeed>(*source_);
+}
+
+void KinectFeed::stop() {
+  stats_ = source_->stats();
+  source_->stop();
+}
+
+void KinectFeed::finish(const LiveResult& r) const {
+  std::printf("sensor: %llu frames dropped incomplete, %llu for a slow loop, %llu packets lost\n",
+              static_cast<unsigned long long>(stats_.assembler.frames_dropped),
+              static_cast<unsigned long long>(stats_.dropped_slow_consumer),
+              static_cast<unsigned long long>(stats_.assembler.lost));
+  if (r.interrupted) return;
+  const io::SimulatedSensorFrames* simulated = session_.simulated_depth();
+  if (simulated && !simulated->error().empty()) throw KinectCliError(kError, simulated->error());
+  // The simulated camera's traffic ends with its file: the run's normal end.
+  if (simulated && !source_->disconnected()) {
+    std::printf(
+        "simulated Kinect: %zu frames of an empty room, then %zu of %s, each sent %d "
+        "times\n",
+        simulated->lead_in(), simulated->file_frames(), options_.simulate_depth.c_str(),
+        simulated->repeats());
+    return;
+  }
+  if (source_->disconnected()) throw KinectCliError(kUnplugged, r.end_reason);
+  throw KinectCliError(kError, r.end_reason);
+}
+
+}  // namespace puppet::drivers::cli

@@ -1,0 +1,199 @@
+// puppet-run kinect record USER.rec --tracker TRACKER --simulate DEPTH: the simulated Kinect
+// plays real MSR Action3D depth (60 frames of an empty room, then each 15 fps frame twice at
+// 30 fps: 168 sensor frames) through the tiny tracker into a user recording. The countdown's
+// frames are tracked but not recorded; every sensor frame after it is one user frame at the
+// sensor's time; --label makes the take one segment; --seconds stops it; Ctrl-C leaves the
+// file whole; refused arguments write nothing. The trainer's reader and inspect read it.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include "cli_runner.h"
+#include "depth/depth_maps.h"
+#include "recording/recording_format.h"
+#include "test_paths.h"
+#include "tiny_tracker.h"
+
+using namespace puppet;
+using puppet::test::run_tool;
+namespace fs = std::filesystem;
+
+namespace {
+
+// 3.6 s of "high arm wave" (a01), 54 frames at 15 fps.
+const char* const kDepth = "depth/msr-action3d/a01_s01_e01_sdepth.mat";
+constexpr std::size_t kEmptyRoom = 60;  // the simulated camera's lead-in
+
+struct Inputs {
+  std::string dir, tracker, depth;
+  std::size_t sensor_frames = 0;  // the empty room, then each file frame twice
+};
+
+Inputs inputs(const std::string& name) {
+  Inputs in;
+  in.tracker = test::tiny_tracker("cli_kinect_record_tracker");
+  in.dir = test::scratch_dir(name);
+  in.depth = test::shared_data(kDepth);
+  in.sensor_frames = kEmptyRoom + 2 * formats::read_msr_depth_mat(in.depth).frame_count();
+  return in;
+}
+
+bool present(const formats::UserFrame& f) {
+  for (formats::TrackingState s : f.state) {
+    if (s != formats::TrackingState::NotTracked) return true;
+  }
+  return false;
+}
+
+// Times from 0 at the first frame, rising at the sensor's 30 fps (the host clock at each
+// frame's assembly: late by a scheduler's delay at most, never early overall).
+void check_times(const formats::Recording& r) {
+  REQUIRE(!r.frames.empty());
+  CHECK(r.frames[0].time_s == 0);
+  for (std::size_t f = 1; f < r.frames.size(); ++f) {
+    INFO("frame " << f);
+    CHECK(r.frames[f].time_s > r.frames[f - 1].time_s);
+  }
+  const double n = static_cast<double>(r.frames.size());
+  CHECK(r.frames.back().time_s > (n - 2) / 30.0);
+  CHECK(r.frames.back().time_s < (n - 1) / 30.0 + 1.0);
+}
+
+}  // namespace
+
+TEST_CASE("puppet-run kinect record --simulate: the take after the countdown, one segment") {
+  const Inputs in = inputs("cli_kinect_record");
+  REQUIRE(in.sensor_frames == 168);
+  const std::string take = in.dir + "/wave.rec";
+  const test::RunResult run =
+      run_tool("puppet-run", {"kinect", "record", take, "--tracker", in.tracker, "--simulate",
+                              in.depth, "--countdown", "1", "--label", "wave"});
+  INFO(run.out << run.err);
+  REQUIRE(run.exit_code == 0);
+  CHECK_THAT(run.err, Catch::Contains("recording in 1 s\n"));
+  CHECK_THAT(run.err, Catch::Contains("recording wave (Ctrl-C stops)\n"));
+  CHECK_THAT(run.out, Catch::Contains("sensor: 0 frames dropped incomplete, 0 for a slow loop"));
+
+  // A 1 s countdown is the first 30 sensor frames: the other 138 are the take, each once.
+  const formats::Recording r = formats::read_recording(take);
+  CHECK_FALSE(r.truncated);
+  CHECK(r.joints.name == formats::kinect_v1().name);
+  REQUIRE(r.frames.size() == in.sensor_frames - 30);
+  CHECK_THAT(run.out, Catch::Contains(take + ": 138 frames, "));
+  check_times(r);
+  REQUIRE(r.segments.size() == 1);
+  CHECK(r.segments[0].label == "wave");
+  CHECK(r.segments[0].first_frame == 0);
+  CHECK(r.segments[0].last_frame == r.frames.size() - 1);
+  CHECK(r.metadata.at("tracker") == in.tracker);
+  CHECK_THAT(r.metadata.at("source"), Catch::Contains(in.depth));
+
+  // The take's first 30 frames are the rest of the empty room: nobody; then the person in
+  // every frame of the file.
+  const std::size_t room = kEmptyRoom - 30;
+  for (std::size_t f = 0; f < r.frames.size(); ++f) {
+    INFO("frame " << f);
+    CHECK(present(r.frames[f]) == (f >= room));
+  }
+
+  // The trainer reads it as it is.
+  const test::RunResult inspect = run_tool("puppet-train", {"inspect", take});
+  INFO(inspect.out << inspect.err);
+  CHECK(inspect.exit_code == 0);
+  CHECK_THAT(inspect.out, Catch::Contains("138 frames, "));
+  CHECK_THAT(inspect.out, Catch::Contains("1 segments:\n  wave: frames 0-137\n"));
+}
+
+TEST_CASE("puppet-run kinect record: the default 3 s countdown, --seconds, no label") {
+  const Inputs in = inputs("cli_kinect_record_seconds");
+  const std::string take = in.dir + "/take.rec";
+  const test::RunResult run =
+      run_tool("puppet-run", {"kinect", "record", take, "--tracker", in.tracker, "--simulate",
+                              in.depth, "--seconds", "2"});
+  INFO(run.out << run.err);
+  REQUIRE(run.exit_code == 0);
+  CHECK_THAT(run.err, Catch::Contains("recording in 3 s\n"));
+  CHECK_THAT(run.err, Catch::Contains("recording in 2 s\n"));
+  CHECK_THAT(run.err, Catch::Contains("recording in 1 s\n"));
+  // Sensor frames 90 to 149: all of them the person's (the room ends at 60).
+  const formats::Recording r = formats::read_recording(take);
+  REQUIRE(r.frames.size() == 60);
+  check_times(r);
+  CHECK(r.segments.empty());
+  for (const formats::UserFrame& f : r.frames) CHECK(present(f));
+}
+
+TEST_CASE("puppet-run kinect record: Ctrl-C ends the take with the file whole") {
+  const Inputs in = inputs("cli_kinect_record_interrupted");
+  const std::string take = in.dir + "/take.rec";
+  // The simulated sensor's 168 frames last 5.6 s; the signal comes 3 s after the start.
+  const test::RunResult run =
+      run_tool("puppet-run",
+               {"kinect", "record", take, "--tracker", in.tracker, "--simulate", in.depth,
+                "--countdown", "0", "--label", "wave"},
+               [](int pid) {
+                 std::this_thread::sleep_for(std::chrono::seconds(3));
+                 ::kill(pid, SIGINT);
+               });
+  INFO(run.out << run.err);
+  REQUIRE(run.exit_code == 0);
+  CHECK_THAT(run.err, Catch::Contains("interrupted after "));
+  const formats::Recording r = formats::read_recording(take);
+  CHECK_FALSE(r.truncated);
+  CHECK(r.frames.size() > 30);
+  CHECK(r.frames.size() < in.sensor_frames);
+  check_times(r);
+  REQUIRE(r.segments.size() == 1);
+  CHECK(r.segments[0].last_frame == r.frames.size() - 1);
+}
+
+TEST_CASE("puppet-run kinect record: refused arguments exit 1 and write nothing") {
+  const Inputs in = inputs("cli_kinect_record_refused");
+  const std::string take = in.dir + "/take.rec";
+  auto record = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"kinect", "record", take, "--simulate", in.depth};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_tool("puppet-run", args);
+  };
+  const std::string missing = in.dir + "/missing.ptk";
+  const test::RunResult no_file = record({"--tracker", missing});
+  CHECK(no_file.exit_code == 1);
+  CHECK_THAT(no_file.err, Catch::StartsWith("puppet-run: " + missing));
+
+  const test::RunResult zero = record({"--tracker", in.tracker, "--seconds", "0"});
+  CHECK(zero.exit_code == 1);
+  CHECK_THAT(zero.err, Catch::Contains("--seconds 0: give a number of seconds above 0 to 86400"));
+  const test::RunResult word = record({"--tracker", in.tracker, "--seconds", "ten"});
+  CHECK(word.exit_code == 1);
+  CHECK_THAT(word.err, Catch::Contains("--seconds ten: give a number of seconds"));
+  const test::RunResult countdown = record({"--tracker", in.tracker, "--countdown", "-1"});
+  CHECK(countdown.exit_code == 1);
+  CHECK_THAT(countdown.err, Catch::Contains("--countdown -1: give a number of seconds from 0"));
+
+  const test::RunResult long_label =
+      record({"--tracker", in.tracker, "--label", std::string(70000, 'w')});
+  CHECK(long_label.exit_code == 1);
+  CHECK_THAT(long_label.err,
+             Catch::Contains("--label: a segment label is 70000 bytes long (at most 65535)"));
+
+  const test::RunResult no_tracker = record({});
+  CHECK(no_tracker.exit_code != 0);
+  CHECK_THAT(no_tracker.err, Catch::Contains("--tracker"));
+
+  for (const test::RunResult* r : {&no_file, &zero, &word, &countdown, &long_label, &no_tracker}) {
+    CHECK(r->out.empty());
+  }
+  CHECK_FALSE(fs::exists(take));
+
+  const std::string csv = in.dir + "/take.csv";
+  const test::RunResult wrong_kind = run_tool(
+      "puppet-run", {"kinect", "record", csv, "--tracker", in.tracker, "--simulate", in.depth});
+  CHECK(wrong_kind.exit_code == 1);
+  CHECK_THAT(wrong_kind.err, Catch::Contains(csv + ": kinect record writes a user recording"));
+  CHECK_FALSE(fs::exists(csv));
+}
