@@ -66,3 +66,10 @@ target_compile_options(puppet-run PRIVATE -O1)
 
 add_executable(puppet-bench-depth bench/bench_depth_assembly.cpp)
 target_link_libraries(puppet-bench-depth PRIVATE puppet_kinect puppet_desktop_options)
+# The live loop's latency over a long replay (bench.sh): the loop's own parts, as puppet-run
+# links them.
+add_executable(puppet-bench-live bench/bench_live_latency.cpp cli/character_run.cpp
+                                 cli/model_file.cpp cli/runtime_frames.cpp)
+target_include_directories(puppet-bench-live PRIVATE cli)
+target_link_libraries(puppet-bench-live PRIVATE puppet_driver_io puppet_formats puppet_runtime
+                                                puppet_desktop_options)

@@ -13,6 +13,11 @@
 #                       frames' puppet_tracker_step): the worst-case forest on the drawn room,
 #                       in millimetres and as the driver's 640 x 480 raw 11-bit, and a trained
 #                       tracker on MSR Action3D depth; its file and workspace bytes
+#   puppet-bench-live   the live loop (simulated Kinect at 30 fps -> driver -> tracker ->
+#                       runtime -> OSC on loopback): latency from a frame complete to its bundle
+#                       sent, median and 99th percentile, over PUPPET_BENCH_LIVE_SECONDS (60; the
+#                       issue's 10-minute run is 600), frames dropped; then each stage's
+#                       instructions per frame under callgrind, and a Cortex-A53 estimate
 #   puppet-train tracker fit models/tracker/kinect-v1.toml   the default tracker, timed (about
 #                       20 minutes: only with ../shared/data, and not with
 #                       PUPPET_BENCH_TRACKER_FIT=0; its rows then say skipped, and the trained
@@ -25,7 +30,8 @@ scripts/setup.sh --bench
 dir=build-bench
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release -DPUPPET_SANITIZE=OFF >/dev/null
 cmake --build "$dir" -j"$(nproc)" --target bench_runtime bench_matching bench_fit \
-  puppet-bench-depth puppet-make-sample puppet-train puppet-run bench_tracker >/dev/null
+  puppet-bench-depth puppet-bench-live puppet-make-sample puppet-train puppet-run bench_tracker \
+  >/dev/null
 out=out/bench
 rm -rf "$out" && mkdir -p "$out"
 have_data=0
@@ -85,6 +91,26 @@ if [ "$have_data" = 1 ]; then
   [ -n "$trained" ] && tracker_bench msr --file "$out/$trained.ptk" --msr "$msr"
 fi
 
+# The live loop on the sample model and the trained tracker, an unseen person's MSR depth.
+live_seconds=${PUPPET_BENCH_LIVE_SECONDS:-60}
+live_frames=90
+if [ -n "$trained" ]; then
+  live=("$out/lop.puppet" "$out/$trained.ptk" "$msr")
+  "$dir/bin/puppet-bench-live" "${live[@]}" --seconds "$live_seconds" >"$out/live.txt" 2>&1 || true
+  valgrind --tool=callgrind --callgrind-out-file="$out/callgrind.live" \
+    "$dir/bin/puppet-bench-live" "${live[@]}" --fast --frames "$live_frames" \
+    >"$out/live_callgrind.txt" 2>&1 || true
+  callgrind_annotate --inclusive=yes "$out/callgrind.live" >"$out/live_annotate.txt" 2>/dev/null || true
+fi
+# stage_ir PATTERN: the inclusive instructions per frame of the functions whose names match
+# (summed), or n/a
+stage_ir() {
+  awk -v pat="$1" -v frames="$live_frames" '
+    { gsub(",", "", $1) }
+    $1 ~ /^[0-9]+$/ && $0 ~ pat && $0 !~ /\(below main\)/ { sum += $1 }
+    END { if (sum > 0) printf "%d", sum / frames; else print "n/a" }' "$out/live_annotate.txt" 2>/dev/null || echo n/a
+}
+
 # first_match FILE SED-EXPRESSION: the first line's capture, or "n/a"
 pick() { local v; v=$(sed -n "$2" "$1" 2>/dev/null | head -n 1); echo "${v:-n/a}"; }
 husky() { if [ "$have_data" = 1 ]; then pick "$@"; else echo "needs ../shared/data"; fi; }
@@ -141,5 +167,25 @@ else
     "$(pick "$out/tracker_worst.txt" 's/.*, workspace \([0-9]*\) bytes.*/\1/p')" "<= 1048576"
 fi
 row "tracker training, kinect-v1.toml (wall)" "$fit_row" "<= 20 min"
+if [ -n "$trained" ]; then
+  lt=$out/live.txt
+  row "live loop latency, frame complete -> OSC bundle sent, median / p99 ($live_seconds s at 30 fps, $trained tracker, Lop)" \
+    "$(pick "$lt" 's/^latency.*median \([0-9.]* ms\), p99 \([0-9.]* ms\).*/\1 \/ \2/p')" "< 33 ms"
+  row "live loop frames dropped (incomplete, loop too slow)" \
+    "$(pick "$lt" 's/^frames through the loop: [0-9]*, dropped \([0-9]*\) .*/\1/p')" "0"
+  assembly=$(stage_ir 'FrameAssembler::feed|unpack_depth_11bit\(')
+  tracker_ir=$(stage_ir 'puppet_tracker_step ')
+  runtime_ir=$(stage_ir 'puppet_step ')
+  sink_ir=$(stage_ir 'CharacterRun::emit')
+  row "live loop instructions per frame: assembly / tracker / runtime / sink (callgrind, x86-64)" \
+    "$assembly / $tracker_ir / $runtime_ir / $sink_ir" ""
+  # In-order, dual-issue: about half an instruction a cycle on this branchy integer code is a
+  # cautious figure; AArch64 runs some 20 % more instructions than x86-64 for the same C++.
+  a53=$(awk -v a="$assembly" -v t="$tracker_ir" -v r="$runtime_ir" -v s="$sink_ir" 'BEGIN {
+    if (a !~ /^[0-9]+$/ || t !~ /^[0-9]+$/ || r !~ /^[0-9]+$/ || s !~ /^[0-9]+$/) { print "n/a"; exit }
+    printf "%.1f ms", (a + t + r + s) * 1.2 / (0.5 * 1.2e9) * 1000 }')
+  row "live loop per frame on a Cortex-A53 at 1.2 GHz, estimated (x86-64 count x 1.2 for AArch64, 0.5 instructions a cycle)" \
+    "$a53" "< 33 ms"
+fi
 echo
 echo "raw outputs: $out/"

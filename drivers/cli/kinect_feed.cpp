@@ -7,6 +7,10 @@ namespace puppet::drivers::cli {
 KinectFeed::KinectFeed(const KinectOptions& options) : options_(options), session_(options) {
   session_.unit();  // a clear "no Kinect" before anything opens
   kinect::LiveSourceOptions live;
+  live.serial = options.serial;
+  // A kiosk's cable gets pulled: the loop goes on (the character eases out) and the stream
+  // resumes when the sensor is back.
+  live.reconnect = true;
   live.notice = [](const std::string& m) { std::fprintf(stderr, "puppet-run: %s\n", m.c_str()); };
   explain_errors(
       [&] { source_ = std::make_unique<kinect::KinectDepthSource>(session_.bus(), live); });
@@ -19,10 +23,17 @@ void KinectFeed::stop() {
 }
 
 void KinectFeed::finish(const LiveResult& r) const {
-  std::printf("sensor: %llu frames dropped incomplete, %llu for a slow loop, %llu packets lost\n",
-              static_cast<unsigned long long>(stats_.assembler.frames_dropped),
-              static_cast<unsigned long long>(stats_.dropped_slow_consumer),
-              static_cast<unsigned long long>(stats_.assembler.lost));
+  std::printf(
+      "sensor: %llu frames dropped incomplete, %llu for a slow loop, %llu packets lost, "
+      "%llu reconnects\n",
+      static_cast<unsigned long long>(stats_.assembler.frames_dropped),
+      static_cast<unsigned long long>(stats_.dropped_slow_consumer),
+      static_cast<unsigned long long>(stats_.assembler.lost),
+      static_cast<unsigned long long>(stats_.reconnects));
+  if (const auto replug = session_.replugged_at(); replug && r.resumed_at > *replug) {
+    std::printf("simulated Kinect: the cable went back in, the stream resumed %.2f s later\n",
+                std::chrono::duration<double>(r.resumed_at - *replug).count());
+  }
   if (r.interrupted) return;
   const io::SimulatedSensorFrames* simulated = session_.simulated_depth();
   if (simulated && !simulated->error().empty()) throw KinectCliError(kError, simulated->error());

@@ -24,7 +24,8 @@ class KinectFeed {
   void stop();
   // After stop(): the sensor's counts on stdout, then how the loop ended. Returns when it was
   // interrupted or the simulated camera's file ended (and says what was sent); throws
-  // KinectCliError for an unplugged sensor (kUnplugged) or any other end (kError).
+  // KinectCliError for any other end (kError). An unplug ends nothing: the source waits for
+  // the sensor to come back (the loop sends nobody meanwhile).
   void finish(const LiveResult& r) const;
 
  private:

@@ -4,23 +4,21 @@
 #include <cstdio>
 
 #include "kinect/kinect_error.h"
+#include "kinect/protocol.h"
 #include "kinect/sim/simulated_kinect.h"
 #include "usb/libusb_bus.h"
 #include "usb/replay_bus.h"
 
 namespace puppet::drivers::cli {
-namespace {
-
-constexpr std::uint64_t kMicroframesPerFrame = 267;  // 30 fps on a high-speed bus
-
-}  // namespace
+namespace {}  // namespace
 
 // Each plug starts the traffic anew: generated frames from frame 0, or the depth file from
 // its first frame.
 void KinectSession::plug_simulation(unsigned unplug_after_frames) {
   usb::ReplayOptions options;
   options.microframe_us = 125;  // real time: 30 frames per second
-  options.unplug_after_packets = unplug_after_frames * kMicroframesPerFrame;
+  // The cable comes out right after frame N's last packet: N whole frames, none cut.
+  options.unplug_after_packets = std::uint64_t{unplug_after_frames} * kinect::kDepthPacketsPerFrame;
   std::unique_ptr<kinect::sim::PacketSource> traffic;
   const kinect::sim::CameraBehaviour camera;
   if (options_.simulate_depth.empty()) {
@@ -62,7 +60,15 @@ void KinectSession::replug_loop() {
   }
   for (int i = 0; i < 50 && !closing_; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  if (!closing_) plug_simulation(0);
+  if (closing_) return;
+  plug_simulation(0);
+  replugged_at_ = std::chrono::steady_clock::now();
+  replugged_ = true;
+}
+
+std::optional<std::chrono::steady_clock::time_point> KinectSession::replugged_at() const {
+  if (!replugged_) return std::nullopt;
+  return replugged_at_;
 }
 
 kinect::KinectUnit KinectSession::unit() {

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -52,6 +54,8 @@ class KinectSession {
   kinect::KinectUnit unit();
   // The depth file the simulated camera plays (simulate_depth), else null.
   const io::SimulatedSensorFrames* simulated_depth() const { return depth_.get(); }
+  // When the simulated cable went back in (--simulate-unplug), else nullopt.
+  std::optional<std::chrono::steady_clock::time_point> replugged_at() const;
 
  private:
   void plug_simulation(unsigned unplug_after_frames);
@@ -60,6 +64,8 @@ class KinectSession {
   std::unique_ptr<usb::Bus> bus_;
   std::shared_ptr<io::SimulatedSensorFrames> depth_;
   std::atomic<bool> closing_{false};
+  std::atomic<bool> replugged_{false};
+  std::chrono::steady_clock::time_point replugged_at_;  // written before replugged_ is set
   std::thread replugger_;
 };
 

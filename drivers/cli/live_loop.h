@@ -1,11 +1,15 @@
 // The live loop: depth frames from a feed (a depth file, a sensor: io/depth_feed.h) through
 // the tracker (io/tracker_session.h) to what takes the users (the puppet runtime and its
-// sinks, or a recording), one user per depth frame, until the feed ends or Ctrl-C.
+// sinks, or a recording), one user per depth frame, until the feed ends or Ctrl-C. A live
+// feed that goes quiet (the sensor unplugged, or stalled) does not stop the character: the
+// loop hands on "nobody" at the feed's rate, so the character eases out as when the person
+// leaves, and back in when depth comes again.
 // `puppet-run MODEL --depth DEPTH`, `puppet-run MODEL --kinect` and `puppet-run kinect record`
 // are this loop over different feeds and takers.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <string>
 
@@ -17,7 +21,7 @@ namespace puppet::drivers::cli {
 
 struct LiveOptions {
   bool realtime = false;         // a file's frames sent at their own times (a sensor paces itself)
-  std::uint64_t max_frames = 0;  // 0: until the feed ends
+  std::uint64_t max_frames = 0;  // output frames; 0: until the feed ends
 };
 
 // What the loop hands each tracked depth frame to.
@@ -27,6 +31,10 @@ class TrackedFrameSink {
   // Depth frame `number` (from 0) of the feed, `time_s` after its first frame (never less
   // than the frame before's), and the user the tracker found in it.
   virtual void take(const puppet_user_frame& user, std::uint64_t number, double time_s) = 0;
+  // Before take(): the feed lost `frames` frames since the one before (a sensor's incomplete
+  // or late frames). A sink with a clock of its own keeps it (the runtime steps as if they had
+  // come, on this frame's user); nothing is output for them.
+  virtual void lost(const puppet_user_frame& /*user*/, std::uint64_t /*frames*/) {}
   // After the last frame, interrupted or not: an interrupted run ends as a finished one.
   virtual void finish() = 0;
   // What the status line shows in its class column ("" for none).
@@ -34,7 +42,10 @@ class TrackedFrameSink {
 };
 
 struct LiveResult {
-  std::uint64_t frames = 0;          // depth frames taken, each one output frame
+  std::uint64_t frames = 0;        // depth frames taken, each one output frame
+  std::uint64_t quiet_frames = 0;  // output frames of nobody while a live feed was quiet
+  double longest_quiet_s = 0;      // the longest time a live feed went without a frame
+  std::chrono::steady_clock::time_point resumed_at{};  // the depth frame that ended it
   std::uint64_t dropped = 0;         // frames the feed lost on the way (a sensor's)
   std::uint64_t with_user = 0;       // frames in which the tracker found a user
   std::uint64_t tracked_joints = 0;  // joints tracked, summed over the frames
@@ -49,7 +60,13 @@ struct LiveResult {
 // a replay at the model's rate would, and the last step goes out.
 int steps_per_depth_frame(double nominal_fps);
 
-// The loop itself: every frame of the feed through the tracker to `sink`.
+// A live feed is quiet when no frame has come for this long: well past a loaded machine's
+// jitter (a late frame is not a lost person), short enough that the character starts easing
+// out within a quarter of a second of an unplug.
+constexpr double kQuietAfterSeconds = 0.25;
+
+// The loop itself: every frame of the feed through the tracker to `sink`, output frames
+// numbered from 0 in the order they go out (depth frames and quiet frames alike).
 LiveResult run_tracked_loop(io::DepthFeed& feed, io::TrackerSession& tracker,
                             TrackedFrameSink& sink, const LiveOptions& options,
                             const std::atomic<bool>& stop);

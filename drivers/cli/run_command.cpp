@@ -37,6 +37,7 @@ namespace {
 struct RunArgs {
   std::string model, recording, depth, tracker, simulate;
   bool kinect = false;
+  unsigned simulate_unplug = 0;
   SinkArgs sinks;
   double mm_per_count = formats::kMsrMillimetresPerCount;
   bool realtime = false;
@@ -91,6 +92,7 @@ void run_kinect(const RunArgs& a) {
   KinectOptions k;
   k.simulate = !a.simulate.empty();
   k.simulate_depth = a.simulate;
+  k.simulate_unplug = a.simulate_unplug;
   k.mm_per_count = a.mm_per_count;
   KinectFeed kinect(k);
   run.open_files(kinect.feed().nominal_fps());
@@ -127,6 +129,10 @@ void add_run(CLI::App& app, int& exit_code) {
                "Depth from a Kinect v1 over USB, through --tracker, until Ctrl-C");
   app.add_option("--simulate", args->simulate,
                  "With --kinect: a simulated Kinect whose USB traffic plays this depth file");
+  app.add_option("--simulate-unplug", args->simulate_unplug,
+                 "With --simulate: pull the simulated cable after N frames, plug it back a "
+                 "second later")
+      ->check(CLI::PositiveNumber);
   app.add_option("--mm-per-count", args->mm_per_count, "MSR depth maps' millimetres per count")
       ->check(CLI::Range(0.1, 100.0));
   app.add_flag("--realtime", args->realtime,
@@ -143,6 +149,9 @@ void add_run(CLI::App& app, int& exit_code) {
     }
     if (!a.simulate.empty() && !a.kinect) {
       throw CLI::ValidationError("puppet-run MODEL", "--simulate DEPTH goes with --kinect");
+    }
+    if (a.simulate_unplug > 0 && a.simulate.empty()) {
+      throw CLI::ValidationError("puppet-run MODEL", "--simulate-unplug N goes with --simulate");
     }
     // The older spelling: a depth file in the recording's place, with a tracker.
     if (!a.tracker.empty() && a.depth.empty()) std::swap(a.depth, a.recording);

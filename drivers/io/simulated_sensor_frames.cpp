@@ -75,15 +75,21 @@ bool SimulatedSensorFrames::next(std::vector<std::uint16_t>& values) {
 
 void SimulatedSensorFrames::convert(const TrackerInput& frame,
                                     std::vector<std::uint16_t>& values) const {
+  to_camera_values(frame, raw_for_mm_, values);
+}
+
+void to_camera_values(const TrackerInput& frame, const std::vector<std::uint16_t>& raw_for_mm,
+                      std::vector<std::uint16_t>& values) {
+  values.resize(kinect::kDepthPixels);
   const int scale = kinect::kDepthWidth / frame.width;  // 1, or 2 for a 320 x 240 map
   for (int row = 0; row < kinect::kDepthHeight; ++row) {
     for (int col = 0; col < kinect::kDepthWidth; ++col) {
       std::uint16_t v =
           frame.pixels[static_cast<std::size_t>((row / scale) * frame.width + col / scale)];
       if (frame.format == PUPPET_DEPTH_RAW11) v = v < 2048 ? frame.raw_to_mm[v] : 0;
-      // 0 (none) and what the table cannot reach (raw_for_mm_ holds 2047 there) stay none.
+      // 0 (none) and what the table cannot reach (raw_for_mm holds 2047 there) stay none.
       values[static_cast<std::size_t>(row * kinect::kDepthWidth + col)] =
-          v < raw_for_mm_.size() ? raw_for_mm_[v] : kinect::kDepthNoReading;
+          v < raw_for_mm.size() ? raw_for_mm[v] : kinect::kDepthNoReading;
     }
   }
 }

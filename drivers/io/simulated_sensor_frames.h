@@ -57,4 +57,11 @@ class SimulatedSensorFrames {
   std::size_t sent_ = 0;
 };
 
+// A depth file's frame (320 x 240 or 640 x 480, millimetres or raw with its table) as the
+// camera's 640 x 480 raw values for the millimetres-to-raw table `raw_for_mm`
+// (kinect::raw_for_mm_table): what the simulated camera sends, and what a test writes into a
+// depth recording of a scene it composes.
+void to_camera_values(const TrackerInput& frame, const std::vector<std::uint16_t>& raw_for_mm,
+                      std::vector<std::uint16_t>& values);
+
 }  // namespace puppet::drivers::io

@@ -1,5 +1,6 @@
 #include "kinect/kinect_depth_source.h"
 
+#include <cstdio>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -152,7 +153,14 @@ bool KinectDepthSource::try_reconnect() {
     return false;  // not back yet (or not ready): try again on the next call
   }
   ++reconnects_;
-  if (options_.notice) options_.notice("Kinect is back; depth stream resumed");
+  if (options_.notice) {
+    const double away =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - unplugged_at_).count();
+    char text[96];
+    std::snprintf(text, sizeof text, "Kinect is back after %.1f s away; depth stream resumed",
+                  away);
+    options_.notice(text);
+  }
   return true;
 }
 
@@ -162,6 +170,7 @@ io::SourceStatus KinectDepthSource::next(io::DepthFrame& frame, std::chrono::mil
     const io::SourceStatus status = handler_->wait(frame, timeout);
     if (status != io::SourceStatus::Ended) return status;
     if (!options_.reconnect || stopped_ || !disconnected()) return status;
+    unplugged_at_ = std::chrono::steady_clock::now();
     if (options_.notice) options_.notice("Kinect unplugged; waiting for it to come back");
     camera_.reset();
   }

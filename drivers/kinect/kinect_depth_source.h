@@ -60,6 +60,7 @@ class KinectDepthSource : public io::DepthSource {
   std::unique_ptr<KinectCamera> camera_;
   DepthToMm to_mm_;
   std::chrono::steady_clock::time_point opened_;
+  std::chrono::steady_clock::time_point unplugged_at_;
   std::uint64_t reconnects_ = 0;
   bool stopped_ = false;
 };

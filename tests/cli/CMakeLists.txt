@@ -47,3 +47,12 @@ add_dependencies(test_cli_match puppet-train)
 # The quick start's pipeline on the project's own sample, checked as a person would check it.
 puppet_add_test(test_sample_pipeline SOURCES test_sample_pipeline.cpp cli_runner.cpp LIBS puppet_formats)
 add_dependencies(test_sample_pipeline puppet-make-sample puppet-train puppet-run)
+# People coming and going on real depth: a scene composed from two MSR people into a depth
+# recording, through `puppet-run track` and `puppet-run MODEL --depth --osc`.
+puppet_add_test(test_cli_live_people SOURCES test_cli_live_people.cpp cli_runner.cpp osc_receiver.cpp
+                run_inputs.cpp tiny_tracker.cpp
+                LIBS puppet_driver_io puppet_formats puppet_tiny_model puppet_osc_decode Threads::Threads
+                LABELS drivers REALDATA)
+target_compile_definitions(test_cli_live_people PRIVATE
+  PUPPET_TINY_TRACKER_RECIPE="${PROJECT_SOURCE_DIR}/models/tracker/tiny.toml")
+add_dependencies(test_cli_live_people puppet-run puppet-train)

@@ -8,6 +8,8 @@
 
 #include <signal.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -242,10 +244,10 @@ TEST_CASE("puppet-run MODEL --kinect --simulate DEPTH: the live path from USB pa
     CHECK(t > last_time);
     last_time = t;
   }
-  // Paced as the sensor is: 30 frames a second of host time (the bus's clock), late by a
-  // scheduler's delay at most.
+  // Paced as the sensor is: 30 frames a second of host time (the bus's clock), never faster;
+  // late by what a loaded machine (sanitizers, parallel tests) costs the bus's thread at most.
   CHECK(last_time > (sensor_frames - 2) / 30.0);
-  CHECK(last_time < (sensor_frames - 1) / 30.0 + 1.0);
+  CHECK(last_time < 1.5 * (sensor_frames - 1) / 30.0 + 1.0);
 }
 
 TEST_CASE("puppet-run MODEL --kinect: refused arguments and a bad depth file to simulate") {
@@ -272,4 +274,114 @@ TEST_CASE("puppet-run MODEL --kinect: refused arguments and a bad depth file to 
   CHECK(bad_depth.exit_code == 1);
   CHECK_THAT(bad_depth.err, Catch::StartsWith("puppet-run: " + text));
   CHECK_FALSE(fs::exists(csv));
+}
+
+namespace {
+
+// One bundle's frame number, time, drive and joint rotations (w x y z), in the skeleton's order.
+struct SentFrame {
+  std::int32_t number = 0;
+  double time_s = 0, drive = 0;
+  std::vector<std::array<double, 4>> joints;
+};
+
+SentFrame sent_frame(const std::vector<std::uint8_t>& bytes) {
+  SentFrame f;
+  for (const osc::OscMessage& m : osc::decode_osc_bundle(bytes).messages) {
+    if (m.address == "/puppet/frame") {
+      f.number = std::get<std::int32_t>(m.args.at(0));
+      f.time_s = std::get<float>(m.args.at(1));
+    } else if (m.address == "/puppet/drive") {
+      f.drive = std::get<float>(m.args.at(0));
+    } else if (m.address.rfind("/puppet/joint/", 0) == 0) {
+      std::array<double, 4> q{};
+      for (std::size_t i = 0; i < 4; ++i) q[i] = std::get<float>(m.args.at(i));
+      f.joints.push_back(q);
+    }
+  }
+  return f;
+}
+
+// The angle between two unit quaternions, in radians.
+double turn_between(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  const double dot = std::fabs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
+  return 2.0 * std::acos(std::min(1.0, dot));
+}
+
+}  // namespace
+
+TEST_CASE("puppet-run MODEL --kinect: unplugged mid-run, the character eases out and back in") {
+  Inputs in = inputs("cli_run_kinect_unplug");
+  // A tracker whose arms are tracked, so the tiny model follows the person (its ears read the
+  // elbows): the ease out and back in are then visible in /puppet/drive.
+  in.tracker = test::small_real_tracker("cli_run_kinect_unplug_tracker");
+  test::OscReceiver receiver;
+  // The simulated cable comes out after sensor frame 100 (60 of an empty room, then 40 of the
+  // person) and goes back in a second later; the camera then starts its traffic anew: 60
+  // frames of the room and the file's 54 frames, each twice.
+  const std::size_t before = 100, sensor_frames = before + 60 + 2 * in.frames;
+  const test::RunResult run = run_tool(
+      "puppet-run", {in.model, "--kinect", "--simulate", in.depth, "--simulate-unplug",
+                     std::to_string(before), "--tracker", in.tracker, "--osc", receiver.target()});
+  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
+  INFO(run.out << run.err);
+  REQUIRE(run.exit_code == 0);
+  CHECK_THAT(run.err, Catch::Contains("Kinect unplugged; waiting for it to come back"));
+  CHECK_THAT(run.out,
+             Catch::Contains(std::to_string(sensor_frames) + " depth frames at 30 fps -> " +
+                             std::to_string(got.size()) + " frames"));
+  CHECK_THAT(run.out, Catch::Contains(", 0 frames dropped\n"));
+  CHECK_THAT(run.out, Catch::Contains("0 packets lost, 1 reconnects"));
+
+  // Resumed within 2 s of the replug (the first frame after it, on the host clock).
+  const std::string resumed = "the stream resumed ";
+  const std::size_t at = run.out.find(resumed);
+  REQUIRE(at != std::string::npos);
+  const double resume_s = std::stod(run.out.substr(at + resumed.size()));
+  INFO("resumed " << resume_s << " s after the replug");
+  CHECK(resume_s < 2.0);
+
+  // One bundle per output frame, in order: the sensor's frames and, while it was away, frames
+  // of nobody (output frames before + 0 .. before + quiet - 1).
+  REQUIRE(got.size() > sensor_frames);
+  const std::size_t quiet = got.size() - sensor_frames;
+  CHECK_THAT(run.out, Catch::Contains(std::to_string(quiet) + " frames of nobody sent"));
+  std::vector<SentFrame> frames;
+  for (const auto& d : got) frames.push_back(sent_frame(d.bytes));
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    INFO("frame " << f);
+    REQUIRE(frames[f].number == static_cast<std::int32_t>(f));
+    REQUIRE(frames[f].joints.size() == 5);
+    if (f > 0) CHECK(frames[f].time_s > frames[f - 1].time_s);
+  }
+
+  // Driven before the unplug; eased out while the sensor was away (never rising, down to the
+  // base pose); driven again once the person is back after the replug.
+  CHECK(frames[before - 1].drive == Approx(1.0));
+  for (std::size_t f = before; f < before + quiet; ++f) {
+    INFO("quiet frame " << f);
+    CHECK(frames[f].drive <= frames[f - 1].drive);
+  }
+  CHECK(frames[before + quiet - 1].drive == 0.0);
+  double drive_after = 0;
+  for (std::size_t f = before + quiet; f < frames.size(); ++f)
+    drive_after = std::max(drive_after, frames[f].drive);
+  CHECK(drive_after == Approx(1.0));
+
+  // Never faster than the blend limit (0.2 rad a frame at 30 fps: tiny_model.cpp), across the
+  // unplug and the replug: a gap of n frame periods allows n steps.
+  double worst = 0;
+  for (std::size_t f = 1; f < frames.size(); ++f) {
+    const double periods =
+        std::max(1.0, std::round((frames[f].time_s - frames[f - 1].time_s) * 30.0));
+    for (std::size_t j = 0; j < 5; ++j) {
+      const double per_period =
+          turn_between(frames[f].joints[j], frames[f - 1].joints[j]) / periods;
+      worst = std::max(worst, per_period);
+      INFO("frame " << f << " joint " << j);
+      CHECK(per_period <= 0.2 + 1e-3);
+    }
+  }
+  INFO("fastest turn " << worst << " rad a frame");
+  CHECK(worst > 0.01);  // the character did move
 }

@@ -5,8 +5,10 @@
 namespace puppet::rt {
 namespace {
 
-// HipCenter, Spine, ShoulderCenter (Kinect v1 joints 0, 1, 2).
-constexpr uint32_t kTrunkJoints = 0x7;
+// HipCenter, Spine, ShoulderCenter and the hips (Kinect v1 joints 0, 1, 2, 12, 16): trusted
+// when tracked or inferred. Trackers infer them more often than not (docs/runtime/api.md,
+// "Trust"), and the torso frame they give is sound either way.
+constexpr uint32_t kSeenEnoughJoints = 0x7u | (1u << 12) | (1u << 16);
 
 }  // namespace
 
@@ -22,8 +24,8 @@ weight_q15_t update_user_drive(const model::ModelView& model, const uint32_t* dr
   weight_q15_t largest = 0;
   for (uint32_t j = 0; j < model.joint_count; ++j) {
     const uint32_t reads = driver_joints[j];
-    const bool driven = present && reads != 0 && (reads & ~kTrunkJoints & ~tracked) == 0 &&
-                        (reads & kTrunkJoints & ~seen) == 0;
+    const bool driven = present && reads != 0 && (reads & ~kSeenEnoughJoints & ~tracked) == 0 &&
+                        (reads & kSeenEnoughJoints & ~seen) == 0;
     uint32_t t = trust[j];
     t = driven ? (t + step > kWeightOne ? kWeightOne : t + step) : (t > step ? t - step : 0);
     trust[j] = static_cast<weight_q15_t>(t);

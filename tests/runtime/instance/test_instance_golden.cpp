@@ -17,10 +17,10 @@ namespace {
 
 // Recorded with this test. A deliberate change of the runtime's arithmetic (a job, the
 // orchestration, the tiny model) changes it: the test prints the new value to record here.
-// Last recorded when the instance stopped computing the user bones no regression reads
-// (their channels in the trace now read 0); the poses, regression and winners hashed without
-// the channels were the same bits before and after.
-constexpr std::uint64_t kGolden = 0x765f79fbd14e927aull;
+// Last recorded when the hips joined the joints a regression trusts when only inferred
+// (user_drive.cpp): the stream infers joints, and the weights of the frames whose hips it
+// infers changed on purpose.
+constexpr std::uint64_t kGolden = 0x80e95490dfb6b061ull;
 
 puppet_user_frame noisy_frame(int f, std::mt19937_64& words) {
   puppet_user_frame u = test::standing_user(0.15 * f);

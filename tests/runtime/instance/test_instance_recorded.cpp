@@ -17,8 +17,9 @@ using namespace puppet;
 namespace {
 
 // Recorded with this test; a deliberate change of the runtime's arithmetic changes it (the
-// test prints the new value).
-constexpr std::uint64_t kGolden = 0x8ae6ac353281304cull;
+// test prints the new value). Last recorded when inferred hips became trusted for the
+// regressions (user_drive.cpp): the recording's inferred hips now drive the joints.
+constexpr std::uint64_t kGolden = 0x946ac19e96dbee73ull;
 
 }  // namespace
 
