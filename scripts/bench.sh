@@ -93,22 +93,24 @@ fi
 
 # The live loop on the sample model and the trained tracker, an unseen person's MSR depth.
 live_seconds=${PUPPET_BENCH_LIVE_SECONDS:-60}
-live_frames=90
+live_frames=150  # 60 of the empty room, then 90 with the person
 if [ -n "$trained" ]; then
   live=("$out/lop.puppet" "$out/$trained.ptk" "$msr")
   "$dir/bin/puppet-bench-live" "${live[@]}" --seconds "$live_seconds" >"$out/live.txt" 2>&1 || true
   valgrind --tool=callgrind --callgrind-out-file="$out/callgrind.live" \
     "$dir/bin/puppet-bench-live" "${live[@]}" --fast --frames "$live_frames" \
     >"$out/live_callgrind.txt" 2>&1 || true
-  callgrind_annotate --inclusive=yes "$out/callgrind.live" >"$out/live_annotate.txt" 2>/dev/null || true
+  callgrind_annotate --inclusive=yes --threshold=100 "$out/callgrind.live" \
+    >"$out/live_annotate.txt" 2>/dev/null || true
 fi
-# stage_ir PATTERN: the inclusive instructions per frame of the functions whose names match
-# (summed), or n/a
+# stage_ir PATTERN FRAMES: the inclusive instructions of the functions whose names match
+# (summed) over FRAMES frames, or n/a
 stage_ir() {
-  awk -v pat="$1" -v frames="$live_frames" '
+  awk -v pat="$1" -v frames="$2" '
     { gsub(",", "", $1) }
-    $1 ~ /^[0-9]+$/ && $0 ~ pat && $0 !~ /\(below main\)/ { sum += $1 }
-    END { if (sum > 0) printf "%d", sum / frames; else print "n/a" }' "$out/live_annotate.txt" 2>/dev/null || echo n/a
+    $1 ~ /^[0-9]+$/ && $0 ~ pat { sum += $1 }
+    END { if (sum > 0 && frames > 0) printf "%d", sum / frames; else print "n/a" }' \
+    "$out/live_annotate.txt" 2>/dev/null || echo n/a
 }
 
 # first_match FILE SED-EXPRESSION: the first line's capture, or "n/a"
@@ -169,14 +171,16 @@ fi
 row "tracker training, kinect-v1.toml (wall)" "$fit_row" "<= 20 min"
 if [ -n "$trained" ]; then
   lt=$out/live.txt
+  live_assembled=$(pick "$out/live_callgrind.txt" 's/^frames assembled: \([0-9]*\);.*/\1/p')
+  live_counted=$(pick "$out/live_callgrind.txt" 's/.*counted frames (after the empty room): \([0-9]*\).*/\1/p')
   row "live loop latency, frame complete -> OSC bundle sent, median / p99 ($live_seconds s at 30 fps, $trained tracker, Lop)" \
     "$(pick "$lt" 's/^latency.*median \([0-9.]* ms\), p99 \([0-9.]* ms\).*/\1 \/ \2/p')" "< 33 ms"
   row "live loop frames dropped (incomplete, loop too slow)" \
     "$(pick "$lt" 's/^frames through the loop: [0-9]*, dropped \([0-9]*\) .*/\1/p')" "0"
-  assembly=$(stage_ir 'FrameAssembler::feed|unpack_depth_11bit\(')
-  tracker_ir=$(stage_ir 'puppet_tracker_step ')
-  runtime_ir=$(stage_ir 'puppet_step ')
-  sink_ir=$(stage_ir 'CharacterRun::emit')
+  assembly=$(stage_ir ':puppet::drivers::kinect::(FrameAssembler::feed|unpack_depth_11bit)\(' "$live_assembled")
+  tracker_ir=$(stage_ir 'counted_tracker\(' "$live_counted")
+  runtime_ir=$(stage_ir 'counted_runtime\(' "$live_counted")
+  sink_ir=$(stage_ir 'counted_sink\(' "$live_counted")
   row "live loop instructions per frame: assembly / tracker / runtime / sink (callgrind, x86-64)" \
     "$assembly / $tracker_ir / $runtime_ir / $sink_ir" ""
   # In-order, dual-issue: about half an instruction a cycle on this branchy integer code is a

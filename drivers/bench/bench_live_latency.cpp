@@ -11,7 +11,11 @@
 // dropped), as incomplete ones are.
 //
 // With --fast the bus runs as fast as it can for --frames frames: bench.sh runs that under
-// callgrind to count each stage's instructions per frame (its function names are printed).
+// callgrind to count each stage's instructions per frame. The frames after the empty room go
+// through counted_tracker / counted_runtime / counted_sink (never inlined), so their
+// inclusive costs over the counted frames are the stages' own on frames with a person; the
+// assembly (FrameAssembler::feed and unpack_depth_11bit, on the bus's thread) costs the same
+// on every frame and is divided by the frames assembled.
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -138,6 +142,20 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(i, v.size() - 1)];
 }
 
+// The counted frames' stages, each a function of its own for callgrind.
+__attribute__((noinline)) puppet_user_frame counted_tracker(io::TrackerSession& tracker,
+                                                            const io::TrackerInput& depth) {
+  return tracker.step(depth);
+}
+__attribute__((noinline)) void counted_runtime(cli::CharacterRun& run,
+                                               const puppet_user_frame& user) {
+  run.step(user);
+}
+__attribute__((noinline)) void counted_sink(cli::CharacterRun& run, std::uint32_t number,
+                                            double time_s) {
+  run.emit(number, time_s);
+}
+
 double ms(Clock::duration d) {
   return std::chrono::duration<double, std::milli>(d).count();
 }
@@ -159,10 +177,15 @@ int main(int argc, char** argv) {
         camera_frames(a.depth, k::sim::depth_table_of(camera)));
     const std::uint64_t to_send =
         a.fast ? a.frames : static_cast<std::uint64_t>(a.seconds * 30.0 + 0.5);
-    auto supplier = [frames, to_send,
+    // The empty room once (the tracker learns it), then the person's frames over and over.
+    const std::size_t lead_in = io::SimulatedSensorFrames::kLeadInFrames;
+    if (frames->size() <= lead_in) throw std::runtime_error(a.depth + ": no frames");
+    auto supplier = [frames, to_send, lead_in,
                      sent = std::uint64_t{0}](std::vector<std::uint16_t>& values) mutable {
       if (sent == to_send) return false;
-      values = (*frames)[sent++ % frames->size()];
+      const std::size_t person = frames->size() - lead_in;
+      values = sent < lead_in ? (*frames)[sent] : (*frames)[lead_in + (sent - lead_in) % person];
+      ++sent;
       return true;
     };
     puppet::drivers::usb::ReplayBus bus;
@@ -182,18 +205,22 @@ int main(int argc, char** argv) {
     latency_ms.reserve(static_cast<std::size_t>(to_send));
     Clock::duration tracking{}, stepping{}, sending{};
     io::TrackerInput depth;
-    std::uint64_t taken = 0, dropped = 0;
+    std::uint64_t taken = 0, dropped = 0, counted = 0;
     for (;;) {
       const io::SourceStatus got = feed.next(depth, std::chrono::milliseconds(500));
       if (got == io::SourceStatus::Ended) break;
       if (got == io::SourceStatus::Timeout) continue;
+      // The sensor's frame index: the frames taken and those lost before this one.
+      const bool count = taken + dropped + depth.dropped_before >= lead_in;
+      const auto number = static_cast<std::uint32_t>(taken);
       const Clock::time_point t0 = Clock::now();
-      const puppet_user_frame user = tracker.step(depth);
+      const puppet_user_frame user = count ? counted_tracker(tracker, depth) : tracker.step(depth);
       const Clock::time_point t1 = Clock::now();
-      run.step(user);
+      count ? counted_runtime(run, user) : run.step(user);
       const Clock::time_point t2 = Clock::now();
-      run.emit(static_cast<std::uint32_t>(taken), depth.time_s);
+      count ? counted_sink(run, number, depth.time_s) : run.emit(number, depth.time_s);
       const Clock::time_point t3 = Clock::now();
+      counted += count ? 1 : 0;
       tracking += t1 - t0;
       stepping += t2 - t1;
       sending += t3 - t2;
@@ -223,10 +250,9 @@ int main(int argc, char** argv) {
         percentile(latency_ms, 0.5), percentile(latency_ms, 0.99), percentile(latency_ms, 1.0));
     std::printf("per frame on this host: tracker %.3f ms, runtime %.3f ms, sink %.3f ms\n",
                 ms(tracking) / n, ms(stepping) / n, ms(sending) / n);
-    std::printf(
-        "stages for callgrind: assembly = puppet::drivers::kinect::FrameAssembler::feed "
-        "+ puppet::drivers::kinect::unpack_depth_11bit, tracker = puppet_tracker_step, "
-        "runtime = puppet_step, sink = puppet::drivers::cli::CharacterRun::emit\n");
+    std::printf("frames assembled: %llu; counted frames (after the empty room): %llu\n",
+                static_cast<unsigned long long>(stats.assembler.frames_delivered),
+                static_cast<unsigned long long>(counted));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "puppet-bench-live: %s\n", e.what());
     return 1;
