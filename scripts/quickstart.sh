@@ -2,11 +2,13 @@
 # README command 1: set up, build, and run the main job on the project's own sample: make
 # the creature Lop and its performers, train Lop's model on three performers, run it on the
 # fourth (held out), and draw the result. Everything lands in out/.
+# Builds only the three programs it runs, optimised and without sanitizers, in build-release/
+# (scripts/build-release.sh); the test command (scripts/test.sh) keeps its own sanitized build/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-scripts/build.sh
-bin=build/bin
+scripts/build-release.sh puppet-make-sample puppet-train puppet-run
+bin=build-release/bin
 out=out
 rm -rf "$out" && mkdir -p "$out"
 

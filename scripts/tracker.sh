@@ -10,8 +10,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-cmake -S . -B build-release -DCMAKE_BUILD_TYPE=Release -DPUPPET_SANITIZE=OFF >/dev/null
-cmake --build build-release -j"$(nproc)" --target puppet-train puppet-run >/dev/null
+scripts/build-release.sh puppet-train puppet-run >/dev/null
 bin=build-release/bin
 out=out/tracker
 mkdir -p "$out"
