@@ -4,9 +4,13 @@
 #   scripts/setup.sh --cross   adds the cross toolchains and emulators (issue: toolchains)
 #   scripts/setup.sh --fuzz    adds clang and its fuzzer runtime
 #   scripts/setup.sh --bench   adds valgrind (scripts/bench.sh counts instructions with it)
+#   scripts/setup.sh --clients adds the real clients the tests check the output with (the test
+#                              command asks for them): Blender, liblo's oscdump, Node.js with
+#                              npm, and the Khronos glTF validator from npm under /opt/puppet/npm
 # Idempotent and non-interactive; safe to run on every build.
 set -euo pipefail
 
+clients=0
 packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libceres-dev libsvm-dev
@@ -22,7 +26,15 @@ for arg in "$@"; do
                         valgrind) ;;
     --fuzz)  packages+=(clang libclang-rt-14-dev) ;;
     --bench) packages+=(valgrind) ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    --clients)
+      clients=1
+      packages+=(blender liblo-tools)
+      # Debian's nodejs and npm, unless a node and an npm are already there (a machine whose
+      # Node.js came from elsewhere keeps it: Debian's npm would conflict with it).
+      if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+        packages+=(nodejs npm)
+      fi ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -33,22 +45,44 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "setup: all ${#packages[@]} packages present"
-  exit 0
-fi
-
 if [ "$(id -u)" -eq 0 ]; then
   sudo=()
 elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
   sudo=(sudo -n)
 else
-  echo "setup: these packages are missing: ${missing[*]}" >&2
-  echo "setup: installing them needs root; run this script as root or give this user sudo" >&2
-  exit 1
+  sudo=(false)
+fi
+need_root() {
+  if [ "${sudo[*]}" = false ]; then
+    echo "setup: missing: $*" >&2
+    echo "setup: installing it needs root; run this script as root or give this user sudo" >&2
+    exit 1
+  fi
+}
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+else
+  need_root "${missing[*]}"
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-"${sudo[@]}" apt-get update -qq
-"${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The Khronos glTF validator (tests/clients/gltf_validate.js runs it), pinned, from npm into a
+# prefix of its own so no project folder and no global npm tree is touched.
+if [ "$clients" -eq 1 ]; then
+  prefix=/opt/puppet/npm
+  validator=gltf-validator@2.0.0-dev.3.10
+  if [ -f "$prefix/node_modules/gltf-validator/package.json" ] &&
+     grep -q '"version": "2.0.0-dev.3.10"' "$prefix/node_modules/gltf-validator/package.json"; then
+    echo "setup: $validator present in $prefix"
+  else
+    need_root "$validator (npm, into $prefix)"
+    echo "setup: installing $validator into $prefix"
+    "${sudo[@]}" mkdir -p "$prefix"
+    "${sudo[@]}" npm install --prefix "$prefix" --no-audit --no-fund --save-exact --loglevel=error \
+      "$validator"
+  fi
+fi

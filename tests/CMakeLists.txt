@@ -67,7 +67,7 @@ function(puppet_add_test name)
 endfunction()
 
 if(NOT PUPPET_RUNTIME_ONLY)
-  foreach(dir formats trainer training export drivers cli)
+  foreach(dir formats trainer training export drivers cli clients)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
     endif()

@@ -47,3 +47,9 @@ add_dependencies(test_cli_match puppet-train)
 # The quick start's pipeline on the project's own sample, checked as a person would check it.
 puppet_add_test(test_sample_pipeline SOURCES test_sample_pipeline.cpp cli_runner.cpp LIBS puppet_formats)
 add_dependencies(test_sample_pipeline puppet-make-sample puppet-train puppet-run)
+
+# These three write the glTF files the Khronos validator checks (tests/clients: gltf_validator).
+set_tests_properties(test_cli_convert test_cli_run PROPERTIES FIXTURES_SETUP gltf_outputs)
+# The sample pipeline's outputs (the model, the sample, p4.glb and p4.bvh) also feed the OSC
+# receiver's and Blender's tests (tests/clients).
+set_tests_properties(test_sample_pipeline PROPERTIES FIXTURES_SETUP "gltf_outputs;sample_run")

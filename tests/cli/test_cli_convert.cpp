@@ -74,7 +74,10 @@ TEST_CASE("glTF clip -> BVH -> glTF keeps the motion") {
   const std::string dir = test::scratch_dir("cli-gltf-bvh");
   const std::string clip = sample_dir() + "/lop.glb#Walk";
   REQUIRE(run_tool("puppet-train", {"convert", clip, dir + "/walk.bvh"}).exit_code == 0);
-  REQUIRE(run_tool("puppet-train", {"convert", dir + "/walk.bvh", dir + "/walk.glb"}).exit_code == 0);
+  REQUIRE(run_tool("puppet-train", {"convert", dir + "/walk.bvh", dir + "/walk.glb"}).exit_code ==
+          0);
+  REQUIRE(run_tool("puppet-train", {"convert", dir + "/walk.bvh", dir + "/walk.gltf"}).exit_code ==
+          0);
   const formats::Character original = formats::load_character(clip);
   const formats::Character via_bvh = formats::load_character(dir + "/walk.bvh");
   const formats::Character back = formats::load_character(dir + "/walk.glb");
@@ -85,6 +88,9 @@ TEST_CASE("glTF clip -> BVH -> glTF keeps the motion") {
   // BVH keeps 6 decimals of degrees and centimetres; glTF stores float32.
   check_same_motion(original.clips.at(0), via_bvh.clips.at(0), 1e-5, 1e-3);
   check_same_motion(original.clips.at(0), back.clips.at(0), 1e-5, 1e-3);
+  // The text form holds the same buffer, base64 in the JSON.
+  check_same_motion(back.clips.at(0), formats::load_character(dir + "/walk.gltf").clips.at(0), 0,
+                    0);
 }
 
 TEST_CASE("recording -> CSV -> recording is exact") {
@@ -116,7 +122,8 @@ TEST_CASE("bad input: a message naming file and line, nonzero exit, no output le
   CHECK(convert.exit_code == 1);
   CHECK_FALSE(fs::exists(dir + "/out.glb"));
 
-  auto no_clip = run_tool("puppet-train", {"convert", sample_dir() + "/lop.glb#Gallop", dir + "/g.bvh"});
+  auto no_clip =
+      run_tool("puppet-train", {"convert", sample_dir() + "/lop.glb#Gallop", dir + "/g.bvh"});
   CHECK(no_clip.exit_code == 1);
   CHECK(no_clip.err.find("no clip named 'Gallop'") != std::string::npos);
   CHECK_FALSE(fs::exists(dir + "/g.bvh"));

@@ -88,7 +88,7 @@ TEST_CASE("puppet-run MODEL RECORDING: the motion as CSV, BVH and glTF, the clas
   CHECK(line_count(classes) == 60);
   CHECK(classes.rfind("frame,class\n0,idle\n1,idle\n", 0) == 0);
 
-  for (const char* out : {"motion.bvh", "motion.glb"}) {
+  for (const char* out : {"motion.bvh", "motion.glb", "motion.gltf"}) {
     const test::RunResult r = run_tool("puppet-run", {model, user, "--out", dir + "/" + out});
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);

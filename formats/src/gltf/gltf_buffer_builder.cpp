@@ -1,6 +1,7 @@
 #include "gltf/gltf_buffer_builder.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <type_traits>
 
@@ -67,9 +68,11 @@ int BufferBuilder::add_floats(const std::vector<float>& values, int type, int ta
       add(little_endian(values), values.size() / n, TINYGLTF_COMPONENT_TYPE_FLOAT, type, target);
   if (bounds && !values.empty()) {
     tinygltf::Accessor& a = model_.accessors.back();
-    a.minValues.assign(n, values[0]);
-    a.maxValues.assign(n, values[0]);
-    for (std::size_t i = 0; i < values.size(); ++i) {
+    // Each component starts from its own first value (the glTF validator caught every
+    // component starting from the first x: a y or z minimum that no vertex has).
+    a.minValues.assign(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n));
+    a.maxValues = a.minValues;
+    for (std::size_t i = n; i < values.size(); ++i) {
       a.minValues[i % n] = std::min<double>(a.minValues[i % n], values[i]);
       a.maxValues[i % n] = std::max<double>(a.maxValues[i % n], values[i]);
     }

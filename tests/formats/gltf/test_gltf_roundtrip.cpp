@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -38,6 +40,13 @@ void check_same(const Motion& a, const Motion& b) {
     CHECK(norm(a.translations[i] - b.translations[i]) < 1e-3);
     CHECK(angle_between(a.rotations[i], b.rotations[i]) < 1e-5);
   }
+}
+
+// The little-endian uint32 at `at`.
+std::uint32_t u32(const std::string& bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int b = 3; b >= 0; --b) v = v << 8 | static_cast<unsigned char>(bytes[at + b]);
+  return v;
 }
 
 }  // namespace
@@ -101,6 +110,41 @@ TEST_CASE("the written file has a skin, inverse bind matrices and a skinned stic
   const auto& anim = json["animations"][0];
   CHECK(anim["channels"].size() == 2 * skeleton.size());
   for (const auto& s : anim["samplers"]) CHECK(s.value("interpolation", "LINEAR") == "LINEAR");
+}
+
+// glTF requires min and max on POSITION and on animation inputs, and the Khronos validator
+// refuses any that differs from the data (a viewer culls the mesh by them).
+TEST_CASE("every accessor's min and max are the per-component extremes of its data") {
+  Skeleton skeleton = puppet::test::small_skeleton();
+  std::string path = puppet::test::scratch_dir("gltf_bounds") + "/critter.glb";
+  write_gltf(path, skeleton, {puppet::test::small_clip(skeleton, 5, 30)});
+  const std::string glb = read_file(path);
+  // GLB: a 12-byte header, the JSON chunk (length, type, bytes), then the BIN chunk.
+  const std::size_t json_length = u32(glb, 12);
+  const auto json = nlohmann::json::parse(glb.substr(20, json_length));
+  const std::size_t bin = 20 + json_length + 8;
+  int bounded = 0;
+  for (const auto& accessor : json["accessors"]) {
+    if (!accessor.contains("min")) continue;
+    REQUIRE(accessor["componentType"] == 5126);  // float
+    const std::size_t n = accessor["min"].size();
+    const auto& view = json["bufferViews"][accessor["bufferView"].get<int>()];
+    const std::size_t start = bin + view.value("byteOffset", 0) + accessor.value("byteOffset", 0);
+    std::vector<double> low(n, INFINITY), high(n, -INFINITY);
+    for (std::size_t i = 0; i < accessor["count"].get<std::size_t>() * n; ++i) {
+      const std::uint32_t bits = u32(glb, start + 4 * i);
+      float v;
+      std::memcpy(&v, &bits, sizeof v);
+      low[i % n] = std::min<double>(low[i % n], v);
+      high[i % n] = std::max<double>(high[i % n], v);
+    }
+    for (std::size_t c = 0; c < n; ++c) {
+      CHECK(accessor["min"][c].get<double>() == low[c]);
+      CHECK(accessor["max"][c].get<double>() == high[c]);
+    }
+    ++bounded;
+  }
+  CHECK(bounded >= 2);  // POSITION and at least one animation input
 }
 
 TEST_CASE("the writer refuses bad input and never leaves a partial file") {
