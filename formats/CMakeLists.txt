@@ -18,6 +18,6 @@ target_link_libraries(puppet_formats PRIVATE puppet_desktop_options)
 target_link_libraries(puppet_formats PUBLIC puppet_sanitizers)
 
 # Each format adds its own sources (one file per folder, so parallel work doesn't collide).
-foreach(part bvh gltf recording datasets project depth image)
+foreach(part bvh gltf recording datasets project depth image osc)
   include(src/${part}/sources.cmake OPTIONAL)
 endforeach()

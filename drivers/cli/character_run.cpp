@@ -16,6 +16,15 @@ CharacterRun::CharacterRun(const std::string& model_path, SinkArgs sinks)
   if (osc_) sinks_.push_back(osc_.get());
   puppet_instance* p = character_.instance();
   skeleton_ = character_skeleton(p, puppet_model_name(p));
+  if (osc_) {
+    // A model whose joint names OSC cannot carry (made before the trainer checked them) is
+    // refused before any frame, naming the joint (io/osc_sink.h).
+    try {
+      osc_->describe(skeleton_);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(model_path + ": cannot stream over OSC: " + e.what());
+    }
+  }
   rotations_.assign(4 * std::size_t{character_.joints()}, 0);
   pose_.rotations_q30 = rotations_.data();
   pose_.joint_capacity = character_.joints();
@@ -76,8 +85,10 @@ void CharacterRun::print_summary() const {
     std::printf("classes: %s\n", args_.classes.c_str());
   }
   if (osc_) {
-    std::printf("osc: %s, %llu bundles sent", args_.osc.c_str(),
-                static_cast<unsigned long long>(osc_->sent()));
+    std::printf("osc: %s, %llu bundles sent (%llu frames, %llu skeleton descriptions)",
+                args_.osc.c_str(), static_cast<unsigned long long>(osc_->sent()),
+                static_cast<unsigned long long>(osc_->sent() - osc_->skeletons()),
+                static_cast<unsigned long long>(osc_->skeletons()));
     if (osc_->failed() > 0) {
       std::printf(", %llu refused (nothing listening)",
                   static_cast<unsigned long long>(osc_->failed()));

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "io/osc.h"
+#include "osc/osc_names.h"
 
 namespace puppet::drivers::io {
 
@@ -31,12 +32,28 @@ std::vector<std::uint8_t> encode_character_frame(const CharacterFrame& frame) {
   bundle.add(osc::Message("/puppet/class")
                  .add(std::string_view(frame.class_name))
                  .add(std::int32_t{frame.class_index}));
+  bundle.add(osc::Message("/puppet/class_index").add(std::int32_t{frame.class_index}));
   bundle.add(osc::Message("/puppet/blend")
                  .add(frame.blend_weight)
                  .add(std::string_view(frame.fading_class_name))
                  .add(std::int32_t{frame.fading_class_index}));
+  bundle.add(osc::Message("/puppet/blend_index")
+                 .add(frame.blend_weight)
+                 .add(std::int32_t{frame.fading_class_index}));
   bundle.add(osc::Message("/puppet/drive").add(frame.user_weight));
   return bundle.encode();
+}
+
+std::vector<std::uint8_t> encode_skeleton(const formats::Skeleton& skeleton) {
+  osc::Message m("/puppet/skeleton");
+  m.add(static_cast<std::int32_t>(skeleton.size())).add(std::string_view(skeleton.name));
+  for (const formats::Joint& j : skeleton.joints) {
+    m.add(std::string_view(j.name)).add(std::int32_t{j.parent});
+    for (double v : {j.offset.x, j.offset.y, j.offset.z}) m.add(static_cast<float>(v));
+    const formats::Quat& q = j.rest_rotation;
+    for (double v : {q.w, q.x, q.y, q.z}) m.add(static_cast<float>(v));
+  }
+  return osc::Bundle().add(m).encode();
 }
 
 void split_host_port(const std::string& text, std::string& host, std::string& port) {
@@ -90,15 +107,33 @@ OscSink::~OscSink() {
   if (socket_ >= 0) ::close(socket_);
 }
 
+void OscSink::describe(const formats::Skeleton& skeleton) {
+  formats::require_osc_joint_names(skeleton);
+  skeleton_ = encode_skeleton(skeleton);
+  skeleton_sent_ = false;
+}
+
 void OscSink::add(const CharacterFrame& frame) {
-  const std::vector<std::uint8_t> bundle = encode_character_frame(frame);
+  // Due at the start, a period later, and again at once if frame time restarts.
+  const bool due = !skeleton_sent_ || frame.time_s >= skeleton_time_s_ + kSkeletonPeriodS ||
+                   frame.time_s < skeleton_time_s_;
+  if (!skeleton_.empty() && due) {
+    if (send(skeleton_)) ++skeletons_;
+    skeleton_sent_ = true;
+    skeleton_time_s_ = frame.time_s;
+  }
+  send(encode_character_frame(frame));
+}
+
+bool OscSink::send(const std::vector<std::uint8_t>& bundle) {
   if (bundle.size() > 65507) throw std::runtime_error("OSC bundle too large for one UDP datagram");
   const ssize_t n = ::send(socket_, bundle.data(), bundle.size(), MSG_NOSIGNAL);
   if (n == static_cast<ssize_t>(bundle.size())) {
     ++sent_;
-  } else {
-    ++failed_;  // e.g. ECONNREFUSED from an earlier datagram: nobody listens yet
+    return true;
   }
+  ++failed_;  // e.g. ECONNREFUSED from an earlier datagram: nobody listens yet
+  return false;
 }
 
 }  // namespace puppet::drivers::io

@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cstring>
 
+#include "osc_decode.h"
+
 namespace puppet::test {
 
 OscReceiver::OscReceiver() {
@@ -82,6 +84,20 @@ void OscReceiver::receive() {
       return;
     }
   }
+}
+
+OscStream split_stream(const std::vector<OscReceiver::Datagram>& datagrams) {
+  OscStream stream;
+  for (const OscReceiver::Datagram& d : datagrams) {
+    const drivers::test::OscBundle bundle = drivers::test::decode_osc_bundle(d.bytes);
+    if (bundle.messages.size() == 1 && bundle.messages[0].address == "/puppet/skeleton") {
+      stream.skeletons.push_back(d);
+      stream.skeleton_before.push_back(stream.frames.size());
+    } else {
+      stream.frames.push_back(d);
+    }
+  }
+  return stream;
 }
 
 }  // namespace puppet::test

@@ -43,4 +43,15 @@ class OscReceiver {
   std::atomic<std::size_t> received_{0};  // datagrams_.size(), for other threads
 };
 
+// A stream as puppet-run sends it: the frame bundles in order, and apart from them the
+// skeleton descriptions (bundles whose one message is /puppet/skeleton, io/osc_sink.h) with
+// the index of the frame bundle each came just before.
+struct OscStream {
+  std::vector<OscReceiver::Datagram> frames;
+  std::vector<OscReceiver::Datagram> skeletons;
+  std::vector<std::size_t> skeleton_before;
+};
+// Throws std::runtime_error on a datagram that is no well-formed bundle.
+OscStream split_stream(const std::vector<OscReceiver::Datagram>& datagrams);
+
 }  // namespace puppet::test

@@ -76,12 +76,14 @@ TEST_CASE("puppet-run MODEL --depth: one bundle per depth frame, in order, as th
   const test::RunResult run =
       run_tool("puppet-run", {in.model, "--depth", in.depth, "--tracker", in.tracker, "--osc",
                               receiver.target(), "--out", csv});
-  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
+  const std::vector<test::OscReceiver::Datagram> got = test::split_stream(receiver.stop()).frames;
   INFO(run.out << run.err);
   REQUIRE(run.exit_code == 0);
   CHECK_THAT(run.out, Catch::Contains("54 depth frames at 15 fps -> 54 frames (2 runtime steps "
                                       "each)"));
-  CHECK_THAT(run.out, Catch::Contains("osc: " + receiver.target() + ", 54 bundles sent\n"));
+  // 3.6 s of frames: the skeleton before frames 0, 15, 30 and 45.
+  CHECK_THAT(run.out, Catch::Contains("osc: " + receiver.target() +
+                                      ", 58 bundles sent (54 frames, 4 skeleton descriptions)\n"));
   CHECK_THAT(run.out, Catch::Contains(", 0 frames dropped"));
 
   const std::vector<std::string> rows = csv_rows(csv);
@@ -91,7 +93,8 @@ TEST_CASE("puppet-run MODEL --depth: one bundle per depth frame, in order, as th
     INFO("frame " << f);
     const std::vector<std::string_view> row = formats::split_fields(rows[f], ',');
     const std::vector<osc::OscMessage> m = osc::decode_osc_bundle(got[f].bytes).messages;
-    REQUIRE(m.size() == 5 + 5);  // frame, the tiny model's 5 joints, root, class, blend, drive
+    // frame, the tiny model's 5 joints, root, class, class_index, blend, blend_index, drive
+    REQUIRE(m.size() == 5 + 7);
     CHECK(m[0].address == "/puppet/frame");
     CHECK(std::get<std::int32_t>(m[0].args.at(0)) == static_cast<std::int32_t>(f));  // in order
     CHECK(std::get<float>(m[0].args.at(1)) == Approx(f / 15.0).margin(1e-6));  // the file's times
@@ -157,7 +160,7 @@ TEST_CASE("puppet-run MODEL --depth --realtime: the file's 15 fps; Ctrl-C ends i
                                          came = receiver.wait_for(20, 60);
                                          ::kill(pid, SIGINT);
                                        });
-  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
+  const std::vector<test::OscReceiver::Datagram> got = test::split_stream(receiver.stop()).frames;
   INFO(run.out << run.err);
   REQUIRE(came);
   REQUIRE(run.exit_code == 0);
@@ -217,7 +220,7 @@ TEST_CASE("puppet-run MODEL --kinect --simulate DEPTH: the live path from USB pa
   const test::RunResult run =
       run_tool("puppet-run", {in.model, "--kinect", "--simulate", in.depth, "--tracker", in.tracker,
                               "--osc", receiver.target(), "--out", csv});
-  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
+  const std::vector<test::OscReceiver::Datagram> got = test::split_stream(receiver.stop()).frames;
   INFO(run.out << run.err);
   REQUIRE(run.exit_code == 0);
   const std::size_t sensor_frames = 60 + 2 * in.frames;
@@ -236,7 +239,7 @@ TEST_CASE("puppet-run MODEL --kinect --simulate DEPTH: the live path from USB pa
   for (std::size_t f = 0; f < got.size(); ++f) {
     INFO("frame " << f);
     const std::vector<osc::OscMessage> m = osc::decode_osc_bundle(got[f].bytes).messages;
-    REQUIRE(m.size() == 10);
+    REQUIRE(m.size() == 12);
     CHECK(std::get<std::int32_t>(m[0].args.at(0)) == static_cast<std::int32_t>(f));  // in order
     const double t = std::get<float>(m[0].args.at(1));  // the host clock at assembly
     CHECK(t > last_time);

@@ -60,7 +60,8 @@ TEST_CASE("puppet-run --osc: one bundle per frame, the CSV's values, the cross-f
   test::OscReceiver receiver;
   const test::RunResult run = run_tool(
       "puppet-run", {model, user, "--osc", receiver.target(), "--out", dir + "/motion.csv"});
-  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
+  const test::OscStream stream = test::split_stream(receiver.stop());
+  const std::vector<test::OscReceiver::Datagram>& got = stream.frames;
   INFO(run.out << run.err);
   REQUIRE(run.exit_code == 0);
 
@@ -72,8 +73,39 @@ TEST_CASE("puppet-run --osc: one bundle per frame, the CSV's values, the cross-f
   const std::size_t joints = (header.size() - 6) / 4;
   REQUIRE(joints == 5);
   REQUIRE(got.size() == frames);  // every frame, none dropped, none twice
-  CHECK_THAT(run.out, Catch::Contains("osc: " + receiver.target() + ", " + std::to_string(frames) +
-                                      " bundles sent\n"));
+  // The skeleton before frame 0 and then once a second of frame time: frames 30, 60, 90, ...
+  const std::size_t skeletons = (frames - 1) / 30 + 1;
+  REQUIRE(stream.skeletons.size() == skeletons);
+  for (std::size_t k = 0; k < skeletons; ++k) CHECK(stream.skeleton_before[k] == 30 * k);
+  CHECK_THAT(run.out, Catch::Contains("osc: " + receiver.target() + ", " +
+                                      std::to_string(frames + skeletons) + " bundles sent (" +
+                                      std::to_string(frames) + " frames, " +
+                                      std::to_string(skeletons) + " skeleton descriptions)\n"));
+  // The description: the tiny model's joints, each the CSV's name, with the parent and rest
+  // transform the glTF writer gives the same run's rig (the same every time).
+  REQUIRE(run_tool("puppet-run", {model, user, "--out", dir + "/rig.glb"}).exit_code == 0);
+  const formats::Skeleton rig = formats::load_character(dir + "/rig.glb").skeleton;
+  const osc::OscMessage description =
+      osc::decode_osc_bundle(stream.skeletons[0].bytes).messages.at(0);
+  REQUIRE(description.args.size() == 2 + 9 * rig.size());
+  CHECK(std::get<std::int32_t>(description.args[0]) == static_cast<std::int32_t>(rig.size()));
+  for (std::size_t j = 0; j < rig.size(); ++j) {
+    INFO("skeleton joint " << j);
+    const std::size_t a = 2 + 9 * j;
+    const std::string_view column = header[6 + 4 * j];
+    CHECK(std::get<std::string>(description.args[a]) == column.substr(0, column.size() - 2));
+    CHECK(std::get<std::string>(description.args[a]) == rig.joints[j].name);
+    CHECK(std::get<std::int32_t>(description.args[a + 1]) == rig.joints[j].parent);
+    const formats::Vec3& o = rig.joints[j].offset;
+    const formats::Quat& q = rig.joints[j].rest_rotation;
+    const double want[7] = {o.x, o.y, o.z, q.w, q.x, q.y, q.z};
+    for (std::size_t c = 0; c < 7; ++c) {
+      CHECK(arg_f(description, a + 2 + c) == Approx(want[c]).margin(1e-3));
+    }
+  }
+  for (const test::OscReceiver::Datagram& d : stream.skeletons) {
+    CHECK(d.bytes == stream.skeletons[0].bytes);
+  }
 
   std::string last_class, from;  // the previous frame's class; the class the fade left
   std::size_t switches = 0, since_switch = 0;
@@ -83,7 +115,7 @@ TEST_CASE("puppet-run --osc: one bundle per frame, the CSV's values, the cross-f
     REQUIRE(row.size() == header.size());
     const osc::OscBundle bundle = osc::decode_osc_bundle(got[f].bytes);
     const std::vector<osc::OscMessage>& m = bundle.messages;
-    REQUIRE(m.size() == joints + 5);
+    REQUIRE(m.size() == joints + 7);
 
     CHECK(m[0].address == "/puppet/frame");
     CHECK(std::get<std::int32_t>(m[0].args.at(0)) == static_cast<std::int32_t>(f));
@@ -107,6 +139,11 @@ TEST_CASE("puppet-run --osc: one bundle per frame, the CSV's values, the cross-f
     const std::string name = std::get<std::string>(klass.args.at(0));
     CHECK(name == row[2]);
     CHECK(std::get<std::int32_t>(klass.args.at(1)) == (name == "idle" ? 0 : 1));
+    // Beside it the index alone, for receivers that take numbers only.
+    const osc::OscMessage& class_index = m[3 + joints];
+    CHECK(class_index.address == "/puppet/class_index");
+    REQUIRE(class_index.args.size() == 1);
+    CHECK(std::get<std::int32_t>(class_index.args[0]) == std::get<std::int32_t>(klass.args[1]));
 
     // The tiny model cross-fades over 10 frames: the k-th frame after a switch gives the new
     // class k / 10 (q15, rounded down) against the old one; then the new class alone.
@@ -116,7 +153,7 @@ TEST_CASE("puppet-run --osc: one bundle per frame, the CSV's values, the cross-f
       from = last_class;
     }
     last_class = name;
-    const osc::OscMessage& blend = m[3 + joints];
+    const osc::OscMessage& blend = m[4 + joints];
     CHECK(blend.address == "/puppet/blend");
     if (switches > 0 && ++since_switch < 10) {
       CHECK(arg_f(blend, 0) == std::floor(32768.0 * since_switch / 10) / 32768);
@@ -127,7 +164,12 @@ TEST_CASE("puppet-run --osc: one bundle per frame, the CSV's values, the cross-f
       CHECK(std::get<std::string>(blend.args.at(1)).empty());
       CHECK(std::get<std::int32_t>(blend.args.at(2)) == -1);
     }
-    const osc::OscMessage& drive = m[4 + joints];
+    const osc::OscMessage& blend_index = m[5 + joints];
+    CHECK(blend_index.address == "/puppet/blend_index");
+    REQUIRE(blend_index.args.size() == 2);
+    CHECK(arg_f(blend_index, 0) == arg_f(blend, 0));
+    CHECK(std::get<std::int32_t>(blend_index.args[1]) == std::get<std::int32_t>(blend.args[2]));
+    const osc::OscMessage& drive = m[6 + joints];
     CHECK(drive.address == "/puppet/drive");
     CHECK(arg_f(drive, 0) >= 0.0f);
     CHECK(arg_f(drive, 0) <= 1.0f);
@@ -144,7 +186,7 @@ TEST_CASE("puppet-run --osc --realtime: the frames at the model's 30 fps") {
   test::OscReceiver receiver;
   const test::RunResult run =
       run_tool("puppet-run", {model, user, "--osc", receiver.target(), "--realtime"});
-  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
+  const std::vector<test::OscReceiver::Datagram> got = test::split_stream(receiver.stop()).frames;
   INFO(run.out << run.err);
   REQUIRE(run.exit_code == 0);
   REQUIRE(got.size() >= 100);

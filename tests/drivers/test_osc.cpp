@@ -13,6 +13,25 @@
 
 using namespace puppet::drivers;
 
+namespace {
+
+// A UDP socket bound to 127.0.0.1 at a port the kernel picks (returned in `port`).
+int loopback_receiver(int& port) {
+  const int receiver = ::socket(AF_INET, SOCK_DGRAM, 0);
+  REQUIRE(receiver >= 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // 127.0.0.1 only
+  addr.sin_port = 0;
+  REQUIRE(::bind(receiver, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
+  socklen_t len = sizeof addr;
+  REQUIRE(::getsockname(receiver, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
+  port = ntohs(addr.sin_port);
+  return receiver;
+}
+
+}  // namespace
+
 TEST_CASE("an OSC message: padded address, type tags, big-endian arguments") {
   // The example of the OSC 1.0 spec: "/oscillator/4/frequency" ,f 440.0
   const auto bytes = io::osc::Message("/oscillator/4/frequency").add(440.0f).encode();
@@ -47,16 +66,8 @@ TEST_CASE("a bundle: #bundle, time tag, size-prefixed elements") {
 }
 
 TEST_CASE("character frames stream over UDP on loopback and decode") {
-  const int receiver = ::socket(AF_INET, SOCK_DGRAM, 0);
-  REQUIRE(receiver >= 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // 127.0.0.1 only
-  addr.sin_port = 0;
-  REQUIRE(::bind(receiver, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0);
-  socklen_t len = sizeof addr;
-  REQUIRE(::getsockname(receiver, reinterpret_cast<sockaddr*>(&addr), &len) == 0);
-  const int port = ntohs(addr.sin_port);
+  int port = 0;
+  const int receiver = loopback_receiver(port);
 
   io::CharacterFrame frame;
   frame.number = 41;
@@ -83,7 +94,7 @@ TEST_CASE("character frames stream over UDP on loopback and decode") {
     CHECK(buffer == io::encode_character_frame(frame));
     const auto bundle = test::decode_osc_bundle(buffer);
     CHECK(bundle.time_tag == io::osc::kImmediately);
-    REQUIRE(bundle.messages.size() == 7);
+    REQUIRE(bundle.messages.size() == 9);
     CHECK(bundle.messages[0].address == "/puppet/frame");
     REQUIRE(bundle.messages[0].args.size() == 2);
     CHECK(std::get<std::int32_t>(bundle.messages[0].args[0]) == 41);
@@ -100,13 +111,20 @@ TEST_CASE("character frames stream over UDP on loopback and decode") {
     REQUIRE(bundle.messages[4].args.size() == 2);
     CHECK(std::get<std::string>(bundle.messages[4].args[0]) == "wave");
     CHECK(std::get<std::int32_t>(bundle.messages[4].args[1]) == 1);
-    CHECK(bundle.messages[5].address == "/puppet/blend");
-    REQUIRE(bundle.messages[5].args.size() == 3);
-    CHECK(std::get<float>(bundle.messages[5].args[0]) == 0.25f);
-    CHECK(std::get<std::string>(bundle.messages[5].args[1]) == "idle");
-    CHECK(std::get<std::int32_t>(bundle.messages[5].args[2]) == 0);
-    CHECK(bundle.messages[6].address == "/puppet/drive");
-    CHECK(std::get<float>(bundle.messages[6].args[0]) == 0.75f);
+    CHECK(bundle.messages[5].address == "/puppet/class_index");
+    REQUIRE(bundle.messages[5].args.size() == 1);
+    CHECK(std::get<std::int32_t>(bundle.messages[5].args[0]) == 1);
+    CHECK(bundle.messages[6].address == "/puppet/blend");
+    REQUIRE(bundle.messages[6].args.size() == 3);
+    CHECK(std::get<float>(bundle.messages[6].args[0]) == 0.25f);
+    CHECK(std::get<std::string>(bundle.messages[6].args[1]) == "idle");
+    CHECK(std::get<std::int32_t>(bundle.messages[6].args[2]) == 0);
+    CHECK(bundle.messages[7].address == "/puppet/blend_index");
+    REQUIRE(bundle.messages[7].args.size() == 2);
+    CHECK(std::get<float>(bundle.messages[7].args[0]) == 0.25f);
+    CHECK(std::get<std::int32_t>(bundle.messages[7].args[1]) == 0);
+    CHECK(bundle.messages[8].address == "/puppet/drive");
+    CHECK(std::get<float>(bundle.messages[8].args[0]) == 0.75f);
   }
   ::close(receiver);
 }
@@ -127,4 +145,63 @@ TEST_CASE("HOST:PORT parsing") {
   CHECK(port == "65535");
   CHECK_THROWS_WITH(io::OscSink("no-such-host.invalid:9000"),
                     Catch::StartsWith("cannot resolve OSC target no-such-host.invalid:9000"));
+}
+
+TEST_CASE("the skeleton description: its bytes, before the first frame and once a second") {
+  puppet::formats::Skeleton rig;
+  rig.name = "critter";
+  rig.joints = {{"hip", -1, {0, 400, 0}, {1, 0, 0, 0}, false},
+                {"tail_1", 0, {0, 50, -200}, {0.5, 0.5, -0.5, 0.5}, false}};
+  const auto described = test::decode_osc_bundle(io::encode_skeleton(rig));
+  REQUIRE(described.messages.size() == 1);
+  const auto& m = described.messages[0];
+  CHECK(m.address == "/puppet/skeleton");
+  REQUIRE(m.args.size() == 2 + 2 * 9);
+  CHECK(std::get<std::int32_t>(m.args[0]) == 2);
+  CHECK(std::get<std::string>(m.args[1]) == "critter");
+  CHECK(std::get<std::string>(m.args[2]) == "hip");
+  CHECK(std::get<std::int32_t>(m.args[3]) == -1);
+  CHECK(std::get<float>(m.args[5]) == 400.0f);
+  CHECK(std::get<std::string>(m.args[11]) == "tail_1");
+  CHECK(std::get<std::int32_t>(m.args[12]) == 0);
+  CHECK(std::get<float>(m.args[15]) == -200.0f);
+  CHECK(std::get<float>(m.args[16]) == 0.5f);   // w
+  CHECK(std::get<float>(m.args[18]) == -0.5f);  // y
+
+  int port = 0;
+  const int receiver = loopback_receiver(port);
+  io::OscSink sink("127.0.0.1:" + std::to_string(port));
+  sink.describe(rig);
+  io::CharacterFrame frame;
+  frame.joints = {{"hip", {1, 0, 0, 0}}, {"tail_1", {1, 0, 0, 0}}};
+  // Frame times 0, 0.4, ..., 2.8 s: the skeleton before 0, 1.2 and 2.4 (each a second or more
+  // after the last one sent), and once more when the time starts again from 0.
+  std::string order;
+  for (int i = 0; i < 9; ++i) {
+    frame.number = static_cast<std::uint32_t>(i);
+    frame.time_s = i < 8 ? 0.4 * i : 0;
+    sink.add(frame);
+  }
+  for (;;) {
+    pollfd p{receiver, POLLIN, 0};
+    if (::poll(&p, 1, 200) != 1) break;
+    std::vector<std::uint8_t> buffer(65536);
+    const ssize_t n = ::recv(receiver, buffer.data(), buffer.size(), 0);
+    REQUIRE(n > 0);
+    buffer.resize(static_cast<std::size_t>(n));
+    const auto bundle = test::decode_osc_bundle(buffer);
+    order += bundle.messages.at(0).address == "/puppet/skeleton" ? 'S' : 'f';
+  }
+  ::close(receiver);
+  CHECK(order ==
+        "Sfff"
+        "Sfff"
+        "Sff"
+        "Sf");
+  CHECK(sink.sent() == 13);
+  CHECK(sink.skeletons() == 4);
+
+  rig.joints[1].name = "tail 1";
+  CHECK_THROWS_WITH(sink.describe(rig), Catch::Contains("joint 1 'tail 1'") &&
+                                            Catch::Contains("has a space at byte 4"));
 }

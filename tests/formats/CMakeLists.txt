@@ -1,6 +1,6 @@
 puppet_add_test(test_core SOURCES test_text.cpp test_files.cpp test_geometry.cpp test_joint_sets.cpp
                 LIBS puppet_formats)
-foreach(part bvh gltf recording datasets project depth)
+foreach(part bvh gltf recording datasets project depth osc)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

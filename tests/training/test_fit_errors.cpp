@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 #include "core/files.h"
@@ -109,4 +110,20 @@ TEST_CASE("a pair with zero frames is refused") {
   const std::string zero = fit_error(tiny, edited(tiny.toml, 8, "user = \"empty.rec\""));
   CHECK_THAT(zero, Catch::Contains("fit.toml:8") && Catch::Contains("pair[0].user") &&
                        Catch::Contains("zero frames"));
+}
+
+TEST_CASE("a joint name an OSC address cannot carry is refused at fit, naming the joint") {
+  const test::TinyProject tiny = test::make_tiny_project(test::scratch_dir("fit_errors_osc"));
+  const std::string bvh = formats::read_file(tiny.character);
+  for (const auto& [name, problem] :
+       {std::pair{"Tail/Tip", "has '/' at byte 4"}, std::pair{"Tail#1", "has '#' at byte 4"},
+        std::pair{"Queue\xc3\xa9", "has a non-ASCII byte 0xc3 at byte 5"}}) {
+    INFO(name);
+    std::string renamed = bvh;
+    renamed.replace(renamed.find("JOINT Tail"), 10, std::string("JOINT ") + name);
+    formats::write_file_atomic(tiny.dir + "/renamed.bvh", renamed);
+    const std::string e = fit_error(tiny, edited(tiny.toml, 4, "file = \"renamed.bvh\""));
+    CHECK_THAT(e, Catch::Contains("fit.toml:4") && Catch::Contains(std::string("'") + name + "'") &&
+                      Catch::Contains("cannot be an OSC address part") && Catch::Contains(problem));
+  }
 }

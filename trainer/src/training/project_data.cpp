@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "inputs/inputs.h"
+#include "osc/osc_names.h"
 #include "training/user_motion.h"
 
 namespace puppet::trainer {
@@ -158,7 +159,12 @@ ProjectData load_project_data(const formats::Project& project) {
   }
   ProjectData data;
   data.character = at_key(project, project.character.file.source, [&] {
-    return formats::load_character(project.character.file.resolved, character_options(project));
+    formats::Character c =
+        formats::load_character(project.character.file.resolved, character_options(project));
+    // puppet-run streams each joint as /puppet/joint/<name>: a name OSC cannot carry is
+    // refused here, where it can still be renamed, not on the kiosk.
+    formats::require_osc_joint_names(c.skeleton);
+    return c;
   });
   for (const formats::ProjectPair& p : project.pairs) {
     PairMotion pair;

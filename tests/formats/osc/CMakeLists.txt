@@ -1,0 +1,1 @@
+puppet_add_test(test_osc_names SOURCES test_osc_names.cpp LIBS puppet_formats)
