@@ -14,11 +14,16 @@ if ! command -v blender >/dev/null 2>&1; then
 fi
 rm -rf "$work" && mkdir -p "$work"
 "$bin/puppet-run" "$run/lop.puppet" "$run/sample/performers/p4.rec" --out "$work/p4.csv" >/dev/null
-# No user preferences, no add-ons but the bundled importers, no audio device.
+# No user preferences, no add-ons but the bundled importers, no audio device. Blender's own
+# chatter goes to a log; its verdict is its exit status, and the script's lines are shown.
+status=0
 HOME=$work blender -b --factory-startup -noaudio --python-exit-code 1 \
   --python "$(dirname "$0")/blender_check.py" -- \
   "$run/p4.glb" "$run/p4.bvh" "$work/p4.csv" "$tolerance_mm" \
-  EarTip.L Ear3.R FrontPaw.L Tail3 Hips 2>&1 |
-  grep -E '^(ok|FAIL|     |blender_check|Error|Traceback|  File)' || true
-# grep's filter hides Blender's own chatter; the verdict is Blender's exit status.
-exit "${PIPESTATUS[0]}"
+  EarTip.L Ear3.R FrontPaw.L Tail3 Hips >"$work/blender.log" 2>&1 || status=$?
+grep -E '^(ok|FAIL|     |blender_check|Error|Traceback|  File)' "$work/blender.log" || true
+if ! grep -q '^blender_check: 0 checks failed' "$work/blender.log"; then
+  echo "blender_import: the check did not finish clean (exit $status); $work/blender.log has all"
+  [ "$status" -ne 0 ] || status=1
+fi
+exit "$status"
