@@ -151,13 +151,14 @@ TEST_CASE("puppet-run MODEL --depth --realtime: the file's 15 fps; Ctrl-C ends i
   const Inputs in = inputs("cli_run_depth_realtime");
   const std::string csv = in.dir + "/motion.csv";
   test::OscReceiver receiver;
-  // Interrupted once 20 frames have gone out (1.3 s in at 15 fps), well before the 54th.
+  // Interrupted once 20 frames have gone out (1.3 s in at 15 fps), well before the 54th: 22
+  // datagrams, with the skeleton descriptions before frames 0 and 15.
   bool came = false;
   const test::RunResult run = run_tool("puppet-run",
                                        {in.model, "--depth", in.depth, "--tracker", in.tracker,
                                         "--osc", receiver.target(), "--out", csv, "--realtime"},
                                        [&](int pid) {
-                                         came = receiver.wait_for(20, 60);
+                                         came = receiver.wait_for(22, 60);
                                          ::kill(pid, SIGINT);
                                        });
   const std::vector<test::OscReceiver::Datagram> got = test::split_stream(receiver.stop()).frames;
