@@ -40,7 +40,7 @@ function loadValidator(modules) {
   const where = path.join(modules, 'node_modules', 'gltf-validator');
   if (!fs.existsSync(path.join(where, 'package.json'))) {
     console.log(`skipped: the glTF validator is not installed (no ${where}); ` +
-                'scripts/setup.sh installs it');
+                'scripts/setup.sh --clients installs it');
     process.exit(77);
   }
   return require(where);
