@@ -56,3 +56,9 @@ puppet_add_test(test_cli_live_people SOURCES test_cli_live_people.cpp cli_runner
 target_compile_definitions(test_cli_live_people PRIVATE
   PUPPET_TINY_TRACKER_RECIPE="${PROJECT_SOURCE_DIR}/models/tracker/tiny.toml")
 add_dependencies(test_cli_live_people puppet-run puppet-train)
+
+# These three write the glTF files the Khronos validator checks (tests/clients: gltf_validator).
+set_tests_properties(test_cli_convert test_cli_run PROPERTIES FIXTURES_SETUP gltf_outputs)
+# The sample pipeline's outputs (the model, the sample, p4.glb and p4.bvh) also feed the OSC
+# receiver's and Blender's tests (tests/clients).
+set_tests_properties(test_sample_pipeline PROPERTIES FIXTURES_SETUP "gltf_outputs;sample_run")

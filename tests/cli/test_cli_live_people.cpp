@@ -181,7 +181,7 @@ TEST_CASE("people come and go: picked up, kept against a second person, let go, 
   test::OscReceiver receiver;
   const test::RunResult run = run_tool(
       "puppet-run", {model, "--depth", scene, "--tracker", tracker, "--osc", receiver.target()});
-  const std::vector<test::OscReceiver::Datagram>& got = receiver.stop();
+  const std::vector<test::OscReceiver::Datagram> got = test::split_stream(receiver.stop()).frames;
   INFO(run.out << run.err);
   REQUIRE(run.exit_code == 0);
   REQUIRE(got.size() == static_cast<std::size_t>(kFrames));
