@@ -58,6 +58,38 @@ TEST_CASE("puppet-train eval prints the accuracy beside the baselines") {
                         Catch::Contains("linear") && Catch::Contains("recall"));
 }
 
+TEST_CASE("puppet-train eval --test scores held-out files and their mirror image; --report") {
+  const test::TinyProject tiny = test::make_tiny_project(test::scratch_dir("cli_eval_test"));
+  formats::write_file_atomic(tiny.dir + "/tiny.toml", tiny.toml);
+  const std::string report = tiny.dir + "/report";
+  // raise.rec's segment names the class; stand.rec is given its class.
+  const test::RunResult r =
+      test::run_tool("puppet-train", {"eval", tiny.dir + "/tiny.toml", "--test", tiny.raise,
+                                      "--test", "stand=" + tiny.stand, "--report", report});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("== held-out test: 2 examples") &&
+                        Catch::Contains("== held-out test, mirrored: 2 examples") &&
+                        Catch::Contains("nearest") && Catch::Contains("linear") &&
+                        Catch::Contains("clips by majority vote"));
+  CHECK(r.out.find("leave-subjects-out") == std::string::npos);
+  const std::string html = formats::read_file(report + "/report.html");
+  CHECK_THAT(html, Catch::Contains("Held-out test set: test, mirrored") &&
+                       Catch::Contains("Confusion matrix, clips"));
+  const auto json = nlohmann::json::parse(formats::read_file(report + "/report.json"));
+  REQUIRE(json["evaluations"].size() == 2);
+  CHECK(json["evaluations"][0]["held_out"] == "test");
+  CHECK(json["evaluations"][0]["classifier"]["clips"]["total"] == 2);
+
+  const test::RunResult missing = test::run_tool(
+      "puppet-train", {"eval", tiny.dir + "/tiny.toml", "--test", tiny.dir + "/nope.rec"});
+  CHECK(missing.exit_code == 1);
+  CHECK_THAT(missing.err, Catch::Contains("nope.rec") && Catch::Contains("does not exist"));
+  const test::RunResult unlabelled =
+      test::run_tool("puppet-train", {"eval", tiny.dir + "/tiny.toml", "--test", tiny.character});
+  CHECK(unlabelled.exit_code == 1);
+}
+
 TEST_CASE("a bad project exits 1 with the file, line and key, and writes no report") {
   const test::TinyProject tiny = test::make_tiny_project(test::scratch_dir("cli_fit_bad"));
   std::string toml = tiny.toml;

@@ -51,8 +51,8 @@ bool operator==(const ClassExample& a, const ClassExample& b) {
          std::tie(b.file, b.segment, b.frames, b.subject);
 }
 bool operator==(const ProjectClass& a, const ProjectClass& b) {
-  return std::tie(a.name, a.clip, a.idle, a.examples) ==
-         std::tie(b.name, b.clip, b.idle, b.examples);
+  return std::tie(a.name, a.clip, a.idle, a.examples, a.test, a.mirror) ==
+         std::tie(b.name, b.clip, b.idle, b.examples, b.test, b.mirror);
 }
 bool operator==(const ClassifierBudget& a, const ClassifierBudget& b) {
   bool limited =
@@ -61,9 +61,11 @@ bool operator==(const ClassifierBudget& a, const ClassifierBudget& b) {
 }
 bool operator==(const ProjectClassifier& a, const ProjectClassifier& b) {
   return std::tie(a.window, a.budget, a.switch_frames, a.rejection_margin, a.kernel, a.c, a.gamma,
-                  a.cross_validation, a.folds, a.still_ends_to_idle) ==
+                  a.cross_validation, a.folds, a.still_ends_to_idle, a.augment_mirror,
+                  a.augment_tempo, a.augment_size) ==
          std::tie(b.window, b.budget, b.switch_frames, b.rejection_margin, b.kernel, b.c, b.gamma,
-                  b.cross_validation, b.folds, b.still_ends_to_idle);
+                  b.cross_validation, b.folds, b.still_ends_to_idle, b.augment_mirror,
+                  b.augment_tempo, b.augment_size);
 }
 bool operator==(const RegressionDriver& a, const RegressionDriver& b) {
   return std::tie(a.joint, a.channel, a.user) == std::tie(b.joint, b.channel, b.user);
@@ -155,12 +157,14 @@ std::vector<FormatError> check_project_files(const Project& project) {
   }
   for (const ProjectClass& c : project.classes) {
     if (c.clip) check(c.clip->file);
-    for (const ClassExample& e : c.examples) {
-      if (!is_file_pattern(e.file.file.resolved)) {
-        check(e.file.file);
-      } else if (expand_example_files(e).empty()) {
-        missing.push_back(project_error(project, e.file.file.source,
-                                        "no file matches '" + e.file.file.as_written + "'"));
+    for (const std::vector<ClassExample>* list : {&c.examples, &c.test}) {
+      for (const ClassExample& e : *list) {
+        if (!is_file_pattern(e.file.file.resolved)) {
+          check(e.file.file);
+        } else if (expand_example_files(e).empty()) {
+          missing.push_back(project_error(project, e.file.file.source,
+                                          "no file matches '" + e.file.file.as_written + "'"));
+        }
       }
     }
   }

@@ -107,6 +107,11 @@ struct ProjectClass {
   // At least one, except for the idle class when it takes the still ends of the others'
   // examples (ProjectClassifier::still_ends_to_idle).
   std::vector<ClassExample> examples;
+  // Held-out examples `eval` scores the trained model on; never trained on.
+  std::vector<ClassExample> test;
+  // The class a mirror image of this class's motion belongs to ("": this class): a left-hand
+  // wave mirrored is a right-hand wave. Mirror augmentation and mirrored test sets use it.
+  std::string mirror;
   ProjectSource source;
 };
 
@@ -135,6 +140,11 @@ struct ProjectClassifier {
   // after the action) trains the idle class instead of the example's own ("idle"), or stays
   // with the example ("keep"). Without an idle class there is nowhere to move them.
   bool still_ends_to_idle = true;
+  // Augmentation of the training examples (docs/classifier.md, "Augmentation"); unset: the
+  // trainer's measured default.
+  std::optional<bool> augment_mirror;                // add each example's mirror image
+  std::optional<std::vector<double>> augment_tempo;  // speed factors of resampled copies
+  std::optional<std::vector<double>> augment_size;   // body-size factors of scaled copies
 };
 
 // A fixed choice of which user channel drives one character channel (default: the best

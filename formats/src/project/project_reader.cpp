@@ -40,6 +40,7 @@ class Reader : TomlSchema {
   ProjectPair read_pair(const Section& s) const;
   ProjectClass read_class(const Section& s) const;
   ClassExample read_example(const Section& s) const;
+  std::vector<ClassExample> example_list(const Section& s, std::string_view k) const;
   void read_classifier(const Section& s, ProjectClassifier& classifier) const;
   void read_synthesis(const Section& s, ProjectSynthesis& synthesis) const;
   void read_regression(const Section& s, ProjectRegression& regression) const;
@@ -263,8 +264,31 @@ ClassExample Reader::read_example(const Section& s) const {
   return e;
 }
 
+// `examples = ["file", { file = ..., segment = ... }]`; `test` also as [[class.test]] tables
+// (TOML makes those the same array).
+std::vector<ClassExample> Reader::example_list(const Section& s, std::string_view k) const {
+  std::vector<ClassExample> out;
+  const toml::array* list = opt_array(s, k, "files");
+  if (!list) return out;
+  std::size_t i = 0;
+  for (const toml::node& e : *list) {
+    std::string key = s.key(k) + "[" + std::to_string(i++) + "]";
+    if (e.is_string()) {
+      ClassExample example;
+      example.file = make_clip(e.as_string()->get(), key, toml_line(e));
+      out.push_back(std::move(example));
+    } else if (e.is_table()) {
+      out.push_back(read_example(Section{*e.as_table(), key}));
+    } else {
+      fail(toml_line(e), key,
+           std::string("expected a file or a table, found ") + toml_type_name(e));
+    }
+  }
+  return out;
+}
+
 ProjectClass Reader::read_class(const Section& s) const {
-  check_keys(s, {"name", "clip", "idle", "example", "examples"});
+  check_keys(s, {"name", "clip", "idle", "example", "examples", "test", "mirror"});
   ProjectClass c;
   c.source = {s.path, s.line()};
   c.name = req_string(s, "name");
@@ -280,31 +304,14 @@ ProjectClass Reader::read_class(const Section& s) const {
          "an idle class triggers no clip (it plays the rest or idle pose): remove the clip "
          "or set idle = false");
   }
-  if (const toml::node* list = get(s, "examples")) {
-    if (!list->is_array()) {
-      fail(toml_line(*list), s.key("examples"),
-           std::string("expected an array of files, found ") + toml_type_name(*list));
-    }
-    std::size_t i = 0;
-    for (const toml::node& e : *list->as_array()) {
-      std::string key = s.key("examples") + "[" + std::to_string(i++) + "]";
-      if (e.is_string()) {
-        ClassExample example;
-        example.file = make_clip(e.as_string()->get(), key, toml_line(e));
-        c.examples.push_back(std::move(example));
-      } else if (e.is_table()) {
-        c.examples.push_back(read_example(Section{*e.as_table(), key}));
-      } else {
-        fail(toml_line(e), key,
-             std::string("expected a file or a table, found ") + toml_type_name(e));
-      }
-    }
-  }
+  c.examples = example_list(s, "examples");
   std::vector<const toml::table*> tables = table_array(s, "example");
   for (std::size_t i = 0; i < tables.size(); ++i) {
     c.examples.push_back(
         read_example(Section{*tables[i], s.key("example") + "[" + std::to_string(i) + "]"}));
   }
+  c.test = example_list(s, "test");
+  c.mirror = opt_string(s, "mirror").value_or("");
   if (c.examples.empty() && !c.idle) {
     fail(s.line(), s.path,
          "class " + shown(c.name) +
@@ -368,7 +375,8 @@ ClassifierBudget Reader::parse_budget(const toml::node& n, const std::string& ke
 
 void Reader::read_classifier(const Section& s, ProjectClassifier& c) const {
   check_keys(s, {"window", "budget", "switch_frames", "rejection_margin", "kernel", "C", "gamma",
-                 "cross_validation", "folds", "still_ends"});
+                 "cross_validation", "folds", "still_ends", "augment_mirror", "augment_tempo",
+                 "augment_size"});
   c.window = static_cast<std::size_t>(opt_integer(s, "window", 1, kMaxTomlCount).value_or(30));
   if (const toml::node* b = get(s, "budget")) c.budget = parse_budget(*b, s.key("budget"));
   c.switch_frames =
@@ -381,6 +389,9 @@ void Reader::read_classifier(const Section& s, ProjectClassifier& c) const {
       static_cast<CrossValidation>(choice(s, "cross_validation", {"by-subject", "k-fold"}, 0));
   c.folds = static_cast<std::size_t>(opt_integer(s, "folds", 2, 1000).value_or(5));
   c.still_ends_to_idle = choice(s, "still_ends", {"idle", "keep"}, 0) == 0;
+  c.augment_mirror = opt_bool(s, "augment_mirror");
+  c.augment_tempo = opt_number_array(s, "augment_tempo", 0.25, 4);
+  c.augment_size = opt_number_array(s, "augment_size", 0.25, 4);
 }
 
 void Reader::read_regression(const Section& s, ProjectRegression& r) const {
@@ -499,6 +510,28 @@ Project Reader::read(std::string_view text) {
     idle = nullptr;
     for (const ProjectClass& k : p.classes) {
       if (k.idle) idle = &k;
+    }
+  }
+  for (std::size_t i = 0; i < p.classes.size(); ++i) {
+    const ProjectClass& c = p.classes[i];
+    if (c.mirror.empty()) continue;
+    const std::size_t line = toml_line(*classes[i]->get("mirror"));
+    const ProjectClass* other = p.find_class(c.mirror);
+    if (!other) {
+      std::vector<std::string_view> names;
+      for (const ProjectClass& k : p.classes) names.push_back(k.name);
+      std::string guess = closest_name(c.mirror, names);
+      fail(
+          line, c.source.key + ".mirror",
+          "no class " + shown(c.mirror) + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
+    }
+    if (!other->mirror.empty() && other->mirror != c.name) {
+      fail(line, c.source.key + ".mirror",
+           "class " + shown(other->name) + " names " + shown(other->mirror) +
+               " as its mirror, not " + shown(c.name) + " (mirror images pair two classes)");
+    }
+    if (other->idle != c.idle) {
+      fail(line, c.source.key + ".mirror", "the idle class mirrors only itself");
     }
   }
   if (const toml::table* t = opt_table(top, "regression")) {

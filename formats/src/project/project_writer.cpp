@@ -146,6 +146,15 @@ std::string format_project(const Project& p) {
   w.str("cross_validation", k.cross_validation == CrossValidation::KFold ? "k-fold" : "by-subject");
   w.integer("folds", k.folds);
   w.str("still_ends", k.still_ends_to_idle ? "idle" : "keep");
+  if (k.augment_mirror) w.boolean("augment_mirror", *k.augment_mirror);
+  auto numbers = [&](const char* key, const std::optional<std::vector<double>>& v) {
+    if (!v) return;
+    std::string text = "[";
+    for (std::size_t i = 0; i < v->size(); ++i) text += (i ? ", " : "") + toml_float((*v)[i]);
+    w.key(key, text + "]");
+  };
+  numbers("augment_tempo", k.augment_tempo);
+  numbers("augment_size", k.augment_size);
 
   const ProjectRegression& r = p.regression;
   w.header("[regression]");
@@ -182,23 +191,34 @@ std::string format_project(const Project& p) {
     w.str("name", cls.name);
     if (cls.clip) w.str("clip", cls.clip->as_written());
     w.boolean("idle", cls.idle);
-    bool simple = std::all_of(cls.examples.begin(), cls.examples.end(), is_simple);
-    if (simple) {
-      std::string list = "[";
-      for (std::size_t i = 0; i < cls.examples.size(); ++i) {
-        list += (i ? ", " : "") + toml_string(cls.examples[i].file.as_written());
+    if (!cls.mirror.empty()) w.str("mirror", cls.mirror);
+    // A list of files when every entry is one; else tables, so the order survives a round trip.
+    auto simple = [](const std::vector<ClassExample>& examples) {
+      return std::all_of(examples.begin(), examples.end(), is_simple);
+    };
+    auto list = [&](const std::vector<ClassExample>& examples, const char* key,
+                    const char* header) {
+      if (simple(examples)) {
+        std::string files = "[";
+        for (std::size_t i = 0; i < examples.size(); ++i) {
+          files += (i ? ", " : "") + toml_string(examples[i].file.as_written());
+        }
+        w.key(key, files + "]");
+        return;
       }
-      w.key("examples", list + "]");
-      continue;
-    }
-    // Tables for all, so the order of the examples survives a round trip.
-    for (const ClassExample& e : cls.examples) {
-      w.header("[[class.example]]");
-      w.str("file", e.file.as_written());
-      if (!e.segment.empty()) w.str("segment", e.segment);
-      if (e.frames) w.key("frames", toml_range(*e.frames));
-      if (!e.subject.empty()) w.str("subject", e.subject);
-    }
+      for (const ClassExample& e : examples) {
+        w.header(header);
+        w.str("file", e.file.as_written());
+        if (!e.segment.empty()) w.str("segment", e.segment);
+        if (e.frames) w.key("frames", toml_range(*e.frames));
+        if (!e.subject.empty()) w.str("subject", e.subject);
+      }
+    };
+    // The lists of files go first: after a [[class.example]] table a key would land in it.
+    if (simple(cls.examples)) list(cls.examples, "examples", "");
+    if (simple(cls.test) && !cls.test.empty()) list(cls.test, "test", "");
+    if (!simple(cls.examples)) list(cls.examples, "examples", "[[class.example]]");
+    if (!simple(cls.test)) list(cls.test, "test", "[[class.test]]");
   }
   return w.text();
 }

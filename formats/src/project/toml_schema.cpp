@@ -182,16 +182,23 @@ std::vector<const toml::table*> TomlSchema::table_array(const Section& s,
   return out;
 }
 
-std::vector<std::string> TomlSchema::string_array(const Section& s, std::string_view k) const {
-  std::vector<std::string> out;
+const toml::array* TomlSchema::opt_array(const Section& s, std::string_view k,
+                                         const char* what) const {
   const toml::node* n = get(s, k);
-  if (!n) return out;
+  if (!n) return nullptr;
   if (!n->is_array()) {
     fail(toml_line(*n), s.key(k),
-         std::string("expected an array of strings, found ") + toml_type_name(*n));
+         std::string("expected an array of ") + what + ", found " + toml_type_name(*n));
   }
+  return n->as_array();
+}
+
+std::vector<std::string> TomlSchema::string_array(const Section& s, std::string_view k) const {
+  std::vector<std::string> out;
+  const toml::array* a = opt_array(s, k, "strings");
+  if (!a) return out;
   std::size_t i = 0;
-  for (const toml::node& e : *n->as_array()) {
+  for (const toml::node& e : *a) {
     std::string key = s.key(k) + "[" + std::to_string(i++) + "]";
     if (!e.is_string())
       fail(toml_line(e), key, std::string("expected a string, found ") + toml_type_name(e));
@@ -214,17 +221,40 @@ ProjectPath TomlSchema::make_path(const std::string& written, const std::string&
   return p;
 }
 
+std::optional<std::vector<double>> TomlSchema::opt_number_array(const Section& s,
+                                                                std::string_view k, double min,
+                                                                double max) const {
+  const toml::array* a = opt_array(s, k, "numbers");
+  if (!a) return std::nullopt;
+  std::vector<double> out;
+  std::size_t i = 0;
+  for (const toml::node& e : *a) {
+    std::string key = s.key(k) + "[" + std::to_string(i++) + "]";
+    double v = 0;
+    if (e.is_integer()) {
+      v = static_cast<double>(e.as_integer()->get());
+    } else if (e.is_floating_point()) {
+      v = e.as_floating_point()->get();
+    } else {
+      fail(toml_line(e), key, std::string("expected a number, found ") + toml_type_name(e));
+    }
+    if (!std::isfinite(v) || v < min || v > max) {
+      fail(toml_line(e), key,
+           "must lie in [" + std::to_string(min) + ", " + std::to_string(max) + "], found " +
+               std::to_string(v));
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
 std::vector<long long> TomlSchema::integer_array(const Section& s, std::string_view k,
                                                  long long min, long long max) const {
   std::vector<long long> out;
-  const toml::node* n = get(s, k);
-  if (!n) return out;
-  if (!n->is_array()) {
-    fail(toml_line(*n), s.key(k),
-         std::string("expected an array of integers, found ") + toml_type_name(*n));
-  }
+  const toml::array* a = opt_array(s, k, "integers");
+  if (!a) return out;
   std::size_t i = 0;
-  for (const toml::node& e : *n->as_array()) {
+  for (const toml::node& e : *a) {
     std::string key = s.key(k) + "[" + std::to_string(i++) + "]";
     if (!e.is_integer()) {
       fail(toml_line(e), key, std::string("expected an integer, found ") + toml_type_name(e));

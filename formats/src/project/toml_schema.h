@@ -66,7 +66,13 @@ class TomlSchema {
              int fallback) const;
   const toml::table* opt_table(const Section& s, std::string_view k) const;
   std::vector<const toml::table*> table_array(const Section& s, std::string_view k) const;
+  // The array at `k`, nullptr when absent; any other value is refused as "expected an array
+  // of `what`".
+  const toml::array* opt_array(const Section& s, std::string_view k, const char* what) const;
   std::vector<std::string> string_array(const Section& s, std::string_view k) const;
+  // An array of numbers (integers accepted), each in [min, max]; nullopt when the key is absent.
+  std::optional<std::vector<double>> opt_number_array(const Section& s, std::string_view k,
+                                                      double min, double max) const;
   // An array of integers, each in [min, max].
   std::vector<long long> integer_array(const Section& s, std::string_view k, long long min,
                                        long long max) const;

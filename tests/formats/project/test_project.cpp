@@ -428,3 +428,49 @@ TEST_CASE("example file patterns expand to the matching files, sorted") {
   }
   CHECK(pattern_reported);
 }
+
+TEST_CASE("held-out test examples, mirror classes and augmentation round-trip") {
+  const std::string text = std::string(kMinimal) +
+                           "[classifier]\naugment_mirror = true\naugment_tempo = [0.8, 1.25]\n"
+                           "augment_size = [1]\n"
+                           "[[class]]\nname = \"wave-left\"\nmirror = \"wave-right\"\n"
+                           "examples = [\"l1.rec\"]\ntest = [\"l2.rec\", { file = \"s.rec\", "
+                           "segment = \"wave-left\" }]\n"
+                           "[[class]]\nname = \"wave-right\"\nexamples = [\"r1.rec\"]\n"
+                           "test = [\"r2.rec\"]\n";
+  Project p = parse_project(text, "p.toml", "/proj");
+  REQUIRE(p.classes.size() == 2);
+  CHECK(p.classes[0].mirror == "wave-right");
+  CHECK(p.classes[1].mirror.empty());
+  REQUIRE(p.classes[0].test.size() == 2);
+  CHECK(p.classes[0].test[0].file.file.resolved == "/proj/l2.rec");
+  CHECK(p.classes[0].test[0].file.file.source.key == "class[0].test[0]");
+  CHECK(p.classes[0].test[1].segment == "wave-left");
+  CHECK(p.classes[1].test.size() == 1);
+  CHECK(p.classifier.augment_mirror == true);
+  CHECK(p.classifier.augment_tempo == std::vector<double>{0.8, 1.25});
+  CHECK(p.classifier.augment_size == std::vector<double>{1});
+  const std::string again = format_project(p);
+  CHECK(parse_project(again, "p.toml", "/proj") == p);
+  CHECK_THAT(again, Catch::Contains("[[class.test]]"));
+  Project changed = p;
+  changed.classes[1].test.clear();
+  CHECK(changed != p);
+  // Unset augmentation stays unset (the trainer's defaults apply) and is not written.
+  Project plain = parse_project(kMinimal, "p.toml", "");
+  CHECK(!plain.classifier.augment_mirror);
+  CHECK(!plain.classifier.augment_tempo);
+  CHECK(format_project(plain).find("augment") == std::string::npos);
+
+  expect_error("[[class]]\nname = \"a\"\nmirror = \"b\"\nexamples = [\"x.rec\"]\n", 7,
+               {"class[0].mirror", "no class 'b'"});
+  expect_error(
+      "[[class]]\nname = \"a\"\nmirror = \"b\"\nexamples = [\"x.rec\"]\n"
+      "[[class]]\nname = \"b\"\nmirror = \"c\"\nexamples = [\"x.rec\"]\n"
+      "[[class]]\nname = \"c\"\nexamples = [\"x.rec\"]\n",
+      7, {"class[0].mirror", "names 'c' as its mirror"});
+  expect_error("[classifier]\naugment_tempo = [0.8, 0]\n", 6,
+               {"classifier.augment_tempo[1]", "must lie in"});
+  expect_error("[[class]]\nname = \"a\"\nexamples = [\"x.rec\"]\ntest = [3]\n", 8,
+               {"class[0].test[0]", "expected a file or a table"});
+}

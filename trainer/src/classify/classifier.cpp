@@ -96,6 +96,9 @@ ClassifierSettings settings_from_project(const formats::ProjectClassifier& proje
   s.folds = project.folds;
   s.switch_frames = project.switch_frames;
   s.rejection_margin = project.rejection_margin;
+  s.augment.mirror = project.augment_mirror.value_or(s.augment.mirror);
+  s.augment.tempo = project.augment_tempo.value_or(s.augment.tempo);
+  s.augment.size = project.augment_size.value_or(s.augment.size);
   return s;
 }
 
@@ -142,7 +145,8 @@ TrainedClassifier train_classifier(const std::vector<LabelledSequence>& sequence
                                    const std::vector<std::string>& class_names,
                                    const ClassifierSettings& settings, const ProgressFn& progress) {
   report(progress, "features", 0, 1);
-  const FeatureTable table = build_feature_table(sequences, settings.features);
+  const FeatureTable table = build_feature_table(
+      augment_sequences(sequences, settings.augment, settings.mirror_class), settings.features);
   report(progress, "features", 1, 1);
   return train_classifier_on_table(table, class_names, settings, progress);
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "classify/augment.h"
 #include "classify/dimension_reduction.h"
 #include "classify/feature_scaling.h"
 #include "classify/features.h"
@@ -39,6 +40,10 @@ struct ClassifierSettings {
   std::optional<std::size_t> switch_frames;
   std::optional<double> rejection_margin;
   int idle_class = -1;  // class index of the idle class (the switch starts there), -1: none
+  // Copies of the training examples (augment.h); the mirror class of each class (empty: each
+  // its own), which a mirrored copy is labelled with.
+  AugmentSettings augment;
+  std::vector<int> mirror_class;
 
   std::vector<double> c_grid = {0.5, 2, 8, 32, 128};
   std::vector<double> gamma_grid = {0.25, 0.5, 1, 2, 4};  // times gamma_reference (model_fit.h)
@@ -107,14 +112,16 @@ struct TrainedClassifier {
   FrameDecision decide(const std::vector<double>& features) const;
 };
 
-// Throws std::invalid_argument when no sequence has a labelled frame with a body, a label is
-// out of range, or the budget cannot hold a model at all.
+// Augments the sequences as settings.augment says, then trains on all of them. Throws
+// std::invalid_argument when no sequence has a labelled frame with a body, a label is out of
+// range, or the budget cannot hold a model at all.
 TrainedClassifier train_classifier(const std::vector<LabelledSequence>& sequences,
                                    const std::vector<std::string>& class_names,
                                    const ClassifierSettings& settings,
                                    const ProgressFn& progress = {});
 
-// The same on features already computed (with settings.features): evaluation reuses them.
+// The same on features already computed (with settings.features), augmented rows included:
+// evaluation reuses them.
 TrainedClassifier train_classifier_on_table(const FeatureTable& table,
                                             const std::vector<std::string>& class_names,
                                             const ClassifierSettings& settings,

@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "classify/augment.h"
 #include "classify/folds.h"
 #include "classify/nearest_neighbour.h"
 
@@ -83,6 +84,11 @@ struct Context {
   const RowIndex& rows;
   std::vector<std::vector<std::size_t>> body_frames;  // per sequence, per frame (0: no body)
   Scorer scorer;
+  // Per fold, the examples it scores; per sequence, the scored set it counts in (one set for
+  // leave-subjects-out; a held-out test set and its mirror image are two).
+  std::vector<std::vector<int>> held_out;
+  std::vector<std::size_t> set_of_sequence;
+  std::size_t sets = 1;
 };
 
 std::string svm_name(const ClassifierSettings& s) {
@@ -90,25 +96,68 @@ std::string svm_name(const ClassifierSettings& s) {
   return kernel + " (" + describe_budget(s.budget) + ")";
 }
 
-MethodScores run_svm(const Context& ctx, const std::vector<std::string>& names,
-                     const ClassifierSettings& settings, const std::string& stage,
-                     const ProgressFn& progress, std::vector<SwitchingRule>* rules) {
-  MethodScores m = empty_scores(svm_name(settings), names.size());
-  double sv = 0, dims = 0, bytes = 0;
+// Per-set scores of one method, and their per-fold accuracies.
+struct SetScores {
+  std::vector<MethodScores> sets;
+  std::vector<Confusion> fold_frames, fold_clips;
+
+  SetScores(const Context& ctx, const std::string& name, std::size_t classes)
+      : sets(ctx.sets, empty_scores(name, classes)) {}
+  void start_fold(std::size_t classes) {
+    fold_frames.assign(sets.size(), Confusion(classes));
+    fold_clips.assign(sets.size(), Confusion(classes));
+  }
+  void end_fold() {
+    for (std::size_t i = 0; i < sets.size(); ++i) {
+      sets[i].fold_frame_accuracy.push_back(fold_frames[i].accuracy());
+      sets[i].fold_clip_accuracy.push_back(fold_clips[i].accuracy());
+    }
+  }
+  void add(const Context& ctx, int s, const std::vector<int>& predicted) {
+    const std::size_t set = ctx.set_of_sequence[static_cast<std::size_t>(s)];
+    ctx.scorer.add(sets[set], fold_frames[set], fold_clips[set],
+                   ctx.sequences[static_cast<std::size_t>(s)], predicted,
+                   ctx.body_frames[static_cast<std::size_t>(s)]);
+  }
+  // The model's size and training time, the same for every set.
+  std::vector<MethodScores> finish(double sv, double dims, double bytes, std::size_t max_bytes,
+                                   double seconds, double folds) {
+    for (MethodScores& m : sets) {
+      m.mean_support_vectors = sv / folds;
+      m.mean_dims = dims / folds;
+      m.mean_bytes = bytes / folds;
+      m.max_bytes = max_bytes;
+      m.train_seconds = seconds;
+    }
+    return sets;
+  }
+};
+
+std::vector<MethodScores> run_svm(const Context& ctx, const std::vector<std::string>& names,
+                                  const ClassifierSettings& settings, const std::string& stage,
+                                  const ProgressFn& progress, std::vector<SwitchingRule>* rules,
+                                  const TrainedClassifier* trained = nullptr) {
+  SetScores out(ctx, svm_name(settings), names.size());
+  double sv = 0, dims = 0, bytes = 0, seconds = 0;
+  std::size_t max_bytes = 0;
   for (std::size_t f = 0; f < ctx.folds.size(); ++f) {
     report(progress, stage, f, ctx.folds.size());
     const auto start = Clock::now();
-    const FeatureTable train = select_rows(ctx.table, ctx.folds.train[f]);
-    const TrainedClassifier clf = train_classifier_on_table(train, names, settings);
-    m.train_seconds += seconds_since(start);
+    TrainedClassifier own;
+    if (!trained) {
+      own = train_classifier_on_table(select_rows(ctx.table, ctx.folds.train[f]), names, settings);
+    }
+    const TrainedClassifier& clf = trained ? *trained : own;
+    seconds += seconds_since(start);
     sv += static_cast<double>(clf.cost.support_vectors);
     dims += static_cast<double>(clf.cost.dims);
     bytes += static_cast<double>(clf.cost.bytes);
-    m.max_bytes = std::max(m.max_bytes, clf.cost.bytes);
+    max_bytes = std::max(max_bytes, clf.cost.bytes);
     if (rules) rules->push_back(clf.switching);
-    Confusion fold_frames(names.size()), fold_clips(names.size());
-    for (int s : held_out_sequences(ctx.table, ctx.folds.test[f])) {
+    out.start_fold(names.size());
+    for (int s : ctx.held_out[f]) {
       const LabelledSequence& seq = ctx.sequences[static_cast<std::size_t>(s)];
+      MethodScores& m = out.sets[ctx.set_of_sequence[static_cast<std::size_t>(s)]];
       std::vector<int> predicted(seq.frames.size(), -1);
       ClassSwitch switcher(clf.switching, names.size(), settings.idle_class);
       for (std::size_t i = 0; i < seq.frames.size(); ++i) {
@@ -129,41 +178,36 @@ MethodScores run_svm(const Context& ctx, const std::vector<std::string>& names,
           if (standing && now != settings.idle_class) ++m.idle_false_starts;
         }
       }
-      ctx.scorer.add(m, fold_frames, fold_clips, seq, predicted,
-                     ctx.body_frames[static_cast<std::size_t>(s)]);
+      out.add(ctx, s, predicted);
     }
-    m.fold_frame_accuracy.push_back(fold_frames.accuracy());
-    m.fold_clip_accuracy.push_back(fold_clips.accuracy());
+    out.end_fold();
   }
   report(progress, stage, ctx.folds.size(), ctx.folds.size());
-  const auto n = static_cast<double>(ctx.folds.size());
-  m.mean_support_vectors = sv / n;
-  m.mean_dims = dims / n;
-  m.mean_bytes = bytes / n;
-  return m;
+  return out.finish(sv, dims, bytes, max_bytes, seconds, static_cast<double>(ctx.folds.size()));
 }
 
 Eigen::MatrixXd table_rows(const FeatureTable& t, const std::vector<std::size_t>& rows) {
   return select_rows(t, rows).x;
 }
 
-MethodScores run_nearest_neighbour(const Context& ctx, std::size_t classes,
-                                   const ProgressFn& progress) {
-  MethodScores m = empty_scores("1-nearest neighbour (unbudgeted)", classes);
-  double stored = 0;
+std::vector<MethodScores> run_nearest_neighbour(const Context& ctx, std::size_t classes,
+                                                const ProgressFn& progress) {
+  SetScores out(ctx, "1-nearest neighbour (unbudgeted)", classes);
+  double stored = 0, bytes = 0, seconds = 0;
+  std::size_t max_bytes = 0;
   for (std::size_t f = 0; f < ctx.folds.size(); ++f) {
     report(progress, "1-nearest neighbour", f, ctx.folds.size());
     const auto start = Clock::now();
     const FeatureTable train = select_rows(ctx.table, ctx.folds.train[f]);
     const FeatureScaling scaling = fit_scaling(train.x);
     const Eigen::MatrixXd train_x = scaling.apply_rows(train.x);
-    m.train_seconds += seconds_since(start);
+    seconds += seconds_since(start);
     stored += static_cast<double>(train_x.rows());
-    const std::size_t bytes = static_cast<std::size_t>(train_x.size()) * 2;
-    m.max_bytes = std::max(m.max_bytes, bytes);
-    m.mean_bytes += static_cast<double>(bytes);
-    Confusion fold_frames(classes), fold_clips(classes);
-    for (int s : held_out_sequences(ctx.table, ctx.folds.test[f])) {
+    const std::size_t size = static_cast<std::size_t>(train_x.size()) * 2;
+    max_bytes = std::max(max_bytes, size);
+    bytes += static_cast<double>(size);
+    out.start_fold(classes);
+    for (int s : ctx.held_out[f]) {
       const LabelledSequence& seq = ctx.sequences[static_cast<std::size_t>(s)];
       std::vector<std::size_t> rows;
       std::vector<std::size_t> frames;
@@ -179,17 +223,84 @@ MethodScores run_nearest_neighbour(const Context& ctx, std::size_t classes,
             train_x, train.label, scaling.apply_rows(table_rows(ctx.table, rows)));
         for (std::size_t i = 0; i < frames.size(); ++i) predicted[frames[i]] = answer[i];
       }
-      ctx.scorer.add(m, fold_frames, fold_clips, seq, predicted,
-                     ctx.body_frames[static_cast<std::size_t>(s)]);
+      out.add(ctx, s, predicted);
     }
-    m.fold_frame_accuracy.push_back(fold_frames.accuracy());
-    m.fold_clip_accuracy.push_back(fold_clips.accuracy());
+    out.end_fold();
   }
+  // Every stored row plays the part of a support vector.
   const auto n = static_cast<double>(ctx.folds.size());
-  m.mean_support_vectors = stored / n;  // every stored row plays the part of a support vector
-  m.mean_dims = static_cast<double>(ctx.table.x.cols());
-  m.mean_bytes /= n;
-  return m;
+  return out.finish(stored, static_cast<double>(ctx.table.x.cols()) * n, bytes, max_bytes, seconds,
+                    n);
+}
+
+ClassifierSettings linear_baseline(const ClassifierSettings& cs) {
+  ClassifierSettings linear = cs;
+  linear.kernel = KernelKind::Linear;
+  linear.reduction = ReductionKind::None;
+  linear.budget.kind = formats::ClassifierBudget::Kind::Unlimited;
+  linear.dims.reset();
+  linear.gamma.reset();
+  return linear;
+}
+
+// The classifier and the baselines on the context's folds: one Evaluation per scored set.
+std::vector<Evaluation> evaluate(const Context& ctx, const std::vector<std::string>& names,
+                                 const EvaluationSettings& settings, const ProgressFn& progress,
+                                 const TrainedClassifier* trained) {
+  const ClassifierSettings& cs = settings.classifier;
+  std::vector<Evaluation> out(ctx.sets);
+  std::vector<SwitchingRule> rules;
+  const std::vector<MethodScores> svm =
+      run_svm(ctx, names, cs, "evaluation", progress, &rules, trained);
+  for (std::size_t i = 0; i < ctx.sets; ++i) {
+    out[i].class_names = names;
+    out[i].idle_class = cs.idle_class;
+    out[i].window_frames = FeatureExtractor(cs.features).window();
+    out[i].classifier = svm[i];
+    out[i].fold_switching = rules;
+  }
+  if (settings.baselines) {
+    const std::vector<MethodScores> nn = run_nearest_neighbour(ctx, names.size(), progress);
+    const std::vector<MethodScores> linear =
+        run_svm(ctx, names, linear_baseline(cs), "linear SVM", progress, nullptr);
+    for (std::size_t i = 0; i < ctx.sets; ++i) {
+      out[i].baselines.push_back(nn[i]);
+      out[i].baselines.push_back(linear[i]);
+      out[i].baselines.back().method = "linear SVM (unbudgeted)";
+    }
+  }
+  for (const formats::ClassifierBudget& b : settings.budgets) {
+    ClassifierSettings s = cs;
+    s.budget = b;
+    std::vector<BudgetRow> rows(ctx.sets,
+                                BudgetRow{b, "", empty_scores(svm_name(s), names.size())});
+    try {
+      const std::vector<MethodScores> scores =
+          run_svm(ctx, names, s, "budget " + describe_budget(b), progress, nullptr);
+      for (std::size_t i = 0; i < ctx.sets; ++i) rows[i].scores = scores[i];
+    } catch (const std::invalid_argument& e) {
+      for (BudgetRow& row : rows) row.error = e.what();  // a budget too small for any model
+    }
+    for (std::size_t i = 0; i < ctx.sets; ++i) out[i].budget_table.push_back(std::move(rows[i]));
+  }
+  return out;
+}
+
+Context make_context(const std::vector<LabelledSequence>& sequences, const FeatureTable& table,
+                     const Folds& folds, const RowIndex& rows,
+                     const std::vector<std::string>& names, const ClassifierSettings& cs) {
+  Context ctx{
+      sequences, table,
+      folds,     rows,
+      {},        Scorer{names.size(), cs.idle_class, FeatureExtractor(cs.features).window()},
+      {},        std::vector<std::size_t>(sequences.size(), 0),
+      1};
+  for (const LabelledSequence& seq : sequences) ctx.body_frames.emplace_back(seq.frames.size(), 0);
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    ctx.body_frames[static_cast<std::size_t>(table.sequence[r])][table.frame[r]] =
+        table.body_frames[r];
+  }
+  return ctx;
 }
 
 }  // namespace
@@ -211,7 +322,9 @@ Evaluation leave_subjects_out(const std::vector<LabelledSequence>& sequences,
                               const EvaluationSettings& settings, const ProgressFn& progress) {
   const ClassifierSettings& cs = settings.classifier;
   report(progress, "features", 0, 1);
-  const FeatureTable table = build_feature_table(sequences, cs.features);
+  const std::vector<LabelledSequence> all =
+      augment_sequences(sequences, cs.augment, cs.mirror_class);
+  const FeatureTable table = build_feature_table(all, cs.features);
   if (table.subjects.size() < 2) {
     throw std::invalid_argument(
         "leave-subjects-out evaluation needs examples of two subjects at least");
@@ -220,50 +333,72 @@ Evaluation leave_subjects_out(const std::vector<LabelledSequence>& sequences,
                                  std::min(settings.max_folds, table.subjects.size()), cs.seed);
   report(progress, "features", 1, 1);
 
-  Evaluation ev;
-  ev.class_names = class_names;
-  ev.idle_class = cs.idle_class;
-  ev.window_frames = FeatureExtractor(cs.features).window();
+  const RowIndex rows = index_rows(table);
+  Context ctx = make_context(all, table, folds, rows, class_names, cs);
+  std::vector<std::vector<std::string>> fold_subjects;
   for (std::size_t f = 0; f < folds.size(); ++f) {
     std::vector<std::string> who;
     for (std::size_t r : folds.test[f]) {
       const std::string& s = table.subjects[static_cast<std::size_t>(table.subject[r])];
       if (std::find(who.begin(), who.end(), s) == who.end()) who.push_back(s);
     }
-    ev.fold_subjects.push_back(who);
+    fold_subjects.push_back(who);
+    ctx.held_out.push_back(held_out_sequences(table, folds.test[f]));
+  }
+  Evaluation ev = std::move(evaluate(ctx, class_names, settings, progress, nullptr).front());
+  ev.held_out = "leave-subjects-out";
+  ev.fold_subjects = std::move(fold_subjects);
+  return ev;
+}
+
+std::vector<Evaluation> held_out_evaluation(const std::vector<LabelledSequence>& train,
+                                            const std::vector<TestSet>& tests,
+                                            const std::vector<std::string>& class_names,
+                                            const EvaluationSettings& settings,
+                                            const ProgressFn& progress,
+                                            const TrainedClassifier* trained) {
+  const ClassifierSettings& cs = settings.classifier;
+  report(progress, "features", 0, 1);
+  std::vector<LabelledSequence> all = augment_sequences(train, cs.augment, cs.mirror_class);
+  const std::size_t training = all.size();
+  std::vector<std::size_t> set_of(all.size(), 0);
+  for (std::size_t t = 0; t < tests.size(); ++t) {
+    for (const LabelledSequence& s : tests[t].sequences) {
+      all.push_back(s);
+      all.back().origin = -1;
+      set_of.push_back(t);
+    }
+  }
+  const FeatureTable table = build_feature_table(all, cs.features);
+  report(progress, "features", 1, 1);
+  Folds folds;
+  folds.train.emplace_back();
+  folds.test.emplace_back();
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const bool test = static_cast<std::size_t>(table.sequence[r]) >= training;
+    (test ? folds.test : folds.train).front().push_back(r);
+  }
+  if (folds.train.front().empty()) {
+    throw std::invalid_argument("held-out evaluation: no labelled training frame with a body");
   }
   const RowIndex rows = index_rows(table);
-  Context ctx{sequences, table, folds,
-              rows,      {},    Scorer{class_names.size(), cs.idle_class, ev.window_frames}};
-  for (const LabelledSequence& seq : sequences) ctx.body_frames.emplace_back(seq.frames.size(), 0);
-  for (std::size_t r = 0; r < table.rows(); ++r) {
-    ctx.body_frames[static_cast<std::size_t>(table.sequence[r])][table.frame[r]] =
-        table.body_frames[r];
-  }
-  ev.classifier = run_svm(ctx, class_names, cs, "evaluation", progress, &ev.fold_switching);
-  if (settings.baselines) {
-    ev.baselines.push_back(run_nearest_neighbour(ctx, class_names.size(), progress));
-    ClassifierSettings linear = cs;
-    linear.kernel = KernelKind::Linear;
-    linear.reduction = ReductionKind::None;
-    linear.budget.kind = formats::ClassifierBudget::Kind::Unlimited;
-    linear.dims.reset();
-    linear.gamma.reset();
-    ev.baselines.push_back(run_svm(ctx, class_names, linear, "linear SVM", progress, nullptr));
-    ev.baselines.back().method = "linear SVM (unbudgeted)";
-  }
-  for (const formats::ClassifierBudget& b : settings.budgets) {
-    ClassifierSettings s = cs;
-    s.budget = b;
-    BudgetRow row{b, "", empty_scores(svm_name(s), class_names.size())};
-    try {
-      row.scores = run_svm(ctx, class_names, s, "budget " + describe_budget(b), progress, nullptr);
-    } catch (const std::invalid_argument& e) {
-      row.error = e.what();  // a budget too small for any model: the table says so
+  Context ctx = make_context(all, table, folds, rows, class_names, cs);
+  ctx.sets = std::max<std::size_t>(tests.size(), 1);
+  ctx.set_of_sequence = set_of;
+  ctx.held_out.emplace_back();
+  for (std::size_t s = training; s < all.size(); ++s)
+    ctx.held_out.front().push_back(static_cast<int>(s));
+  std::vector<Evaluation> out = evaluate(ctx, class_names, settings, progress, trained);
+  out.resize(tests.size());
+  for (std::size_t t = 0; t < tests.size(); ++t) {
+    out[t].held_out = tests[t].name;
+    std::vector<std::string> who;
+    for (const LabelledSequence& s : tests[t].sequences) {
+      if (std::find(who.begin(), who.end(), s.subject) == who.end()) who.push_back(s.subject);
     }
-    ev.budget_table.push_back(std::move(row));
+    out[t].fold_subjects = {who};
   }
-  return ev;
+  return out;
 }
 
 }  // namespace puppet::trainer

@@ -1,9 +1,11 @@
-// Leave-subjects-out evaluation of the classifier (`puppet-train eval`): the subjects are
+// Evaluation of the classifier (`puppet-train eval`). Leave-subjects-out: the subjects are
 // dealt to folds (one per subject up to max_folds); each fold trains on the others' examples
 // (its own cross-validation inside, so nothing of the held-out subjects is seen) and scores
 // the held-out examples frame by frame, as the runtime would run them. The baselines (1-nearest
 // neighbour and a linear SVM, both unbudgeted, on the same features and scaling) run on the
-// same folds. Plain structs, for the CLI and the JSON/HTML report.
+// same folds. Held out (`eval --test`, a class's `test` examples): trained once on all the
+// project's examples, scored on examples it never saw, with the same baselines. Augmented
+// copies (augment.h) only ever train. Plain structs, for the CLI and the JSON/HTML report.
 #pragma once
 
 #include <string>
@@ -54,9 +56,11 @@ struct BudgetRow {
 };
 
 struct Evaluation {
+  std::string held_out;  // "leave-subjects-out", or the name of the held-out test set
   std::vector<std::string> class_names;
   int idle_class = -1;
-  std::vector<std::vector<std::string>> fold_subjects;  // who each fold held out
+  std::vector<std::vector<std::string>> fold_subjects;  // who each fold held out (a test set:
+                                                        // one fold, its subjects)
   std::size_t window_frames = 0;                        // "after the window" means after these
   MethodScores classifier;
   std::vector<MethodScores> baselines;  // 1-nearest neighbour, linear SVM
@@ -72,5 +76,22 @@ std::vector<formats::ClassifierBudget> default_budget_table();
 Evaluation leave_subjects_out(const std::vector<LabelledSequence>& sequences,
                               const std::vector<std::string>& class_names,
                               const EvaluationSettings& settings, const ProgressFn& progress = {});
+
+// A held-out test set: examples the classifier never trains on, labelled with class indices.
+struct TestSet {
+  std::string name;  // "test", "test, mirrored", ...
+  std::vector<LabelledSequence> sequences;
+};
+
+// Trains once on `train` (augmented as the settings say; `trained`, when given, is that model
+// already trained on it, and only the baselines train) and scores every test set frame by
+// frame as the runtime would run it, beside the baselines: one Evaluation per test set, each
+// with one fold. Throws std::invalid_argument when `train` has no labelled frame with a body.
+std::vector<Evaluation> held_out_evaluation(const std::vector<LabelledSequence>& train,
+                                            const std::vector<TestSet>& tests,
+                                            const std::vector<std::string>& class_names,
+                                            const EvaluationSettings& settings,
+                                            const ProgressFn& progress = {},
+                                            const TrainedClassifier* trained = nullptr);
 
 }  // namespace puppet::trainer

@@ -71,8 +71,10 @@ std::string confusion_text(const Confusion& confusion, const std::vector<std::st
 }
 
 std::string evaluation_text(const Evaluation& ev) {
+  const bool lso = ev.held_out.empty() || ev.held_out == "leave-subjects-out";
   std::string out =
-      "leave-subjects-out, " + std::to_string(ev.fold_subjects.size()) + " folds (held out:";
+      lso ? "leave-subjects-out, " + std::to_string(ev.fold_subjects.size()) + " folds (held out:"
+          : "held-out " + ev.held_out + ", trained on every example (subjects:";
   for (const auto& who : ev.fold_subjects) {
     out += " [";
     for (std::size_t i = 0; i < who.size(); ++i) out += (i ? " " : "") + who[i];

@@ -17,7 +17,15 @@ Folds from_groups(const FeatureTable& table, const std::vector<int>& fold_of_row
   f.test.resize(n);
   for (std::size_t r = 0; r < table.rows(); ++r) {
     const auto k = static_cast<std::size_t>(fold_of_row[r]);
-    for (std::size_t i = 0; i < n; ++i) (i == k ? f.test : f.train)[i].push_back(r);
+    // An augmented copy trains where its original does and is never scored.
+    const bool copy = table.augmented(r);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i != k) {
+        f.train[i].push_back(r);
+      } else if (!copy) {
+        f.test[i].push_back(r);
+      }
+    }
   }
   // A fold with nothing to test (or to train on) says nothing: drop it.
   Folds kept;
@@ -43,8 +51,9 @@ Folds make_folds(const FeatureTable& table, formats::CrossValidation kind, std::
     }
     return from_groups(table, fold_of_row, n, true);
   }
+  // Whole recorded examples (with their augmented copies) are dealt.
   int sequences = 0;
-  for (int s : table.sequence) sequences = std::max(sequences, s + 1);
+  for (int s : table.origin) sequences = std::max(sequences, s + 1);
   std::vector<int> order(static_cast<std::size_t>(sequences));
   std::iota(order.begin(), order.end(), 0);
   std::mt19937 rng(seed);
@@ -56,7 +65,7 @@ Folds make_folds(const FeatureTable& table, formats::CrossValidation kind, std::
     fold_of_sequence[static_cast<std::size_t>(order[i])] = static_cast<int>(i % n);
   }
   for (std::size_t r = 0; r < table.rows(); ++r) {
-    fold_of_row[r] = fold_of_sequence[static_cast<std::size_t>(table.sequence[r])];
+    fold_of_row[r] = fold_of_sequence[static_cast<std::size_t>(table.origin[r])];
   }
   return from_groups(table, fold_of_row, n, false);
 }

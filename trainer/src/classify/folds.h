@@ -4,6 +4,8 @@
 // leave-one-subject-out. K-fold (asked for, or too few subjects): whole examples are dealt
 // to the folds after a seeded shuffle; frames of one example never straddle folds (adjacent
 // frames are near copies, and splitting them would measure memory, not recognition).
+// Augmented rows (FeatureTable::origin, augment.h) fall in their original's fold, train in
+// the others and are never held out: only recorded frames are scored.
 #pragma once
 
 #include <vector>

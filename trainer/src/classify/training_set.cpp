@@ -29,6 +29,7 @@ FeatureTable build_feature_table(const std::vector<LabelledSequence>& sequences,
       table.frame.push_back(i);
       table.body_frames.push_back(f.body_frames[i]);
       table.subject.push_back(it->second);
+      table.origin.push_back(seq.origin >= 0 ? seq.origin : static_cast<int>(s));
     }
   }
   const std::size_t cols = FeatureExtractor(settings).feature_count();
@@ -57,6 +58,7 @@ FeatureTable select_rows(const FeatureTable& table, const std::vector<std::size_
     out.sequence.push_back(table.sequence[r]);
     out.frame.push_back(table.frame[r]);
     out.body_frames.push_back(table.body_frames[r]);
+    out.origin.push_back(table.origin[r]);
     auto [it, fresh] =
         subject_index.emplace(table.subject[r], static_cast<int>(out.subjects.size()));
     if (fresh) out.subjects.push_back(table.subjects[static_cast<std::size_t>(table.subject[r])]);

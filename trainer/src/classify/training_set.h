@@ -20,6 +20,9 @@ struct LabelledSequence {
   // ends of an example (idle_leads.h), or -1 for frames that only warm the features up
   // (the frames before a segment inside a longer recording).
   std::vector<int> frame_labels;
+  // An augmented copy (augment.h): the index of the example it was made from, whose fold it
+  // shares and which alone is scored; -1 for an example as recorded.
+  int origin = -1;
 
   int label_at(std::size_t frame) const {
     return frame_labels.empty() ? label : frame_labels[frame];
@@ -35,9 +38,12 @@ struct FeatureTable {
   std::vector<std::size_t> frame;        // frame index within its sequence
   std::vector<std::size_t> body_frames;  // frames since the body began (features.h)
   std::vector<int> subject;              // index into `subjects`
+  std::vector<int> origin;               // the row's recorded example (its sequence, or the
+                                         // one an augmented copy came from)
   std::vector<std::string> subjects;     // distinct subjects in order of appearance ("" kept)
 
   std::size_t rows() const { return label.size(); }
+  bool augmented(std::size_t row) const { return origin[row] != sequence[row]; }
 };
 
 // Runs a fresh FeatureExtractor over each sequence. Frames labelled -1 and frames without

@@ -155,8 +155,14 @@ std::string classifier_section(const FitResult& fit) {
          ". Switching: " + std::to_string(k.switching.switch_frames) +
          " frames in a row, rejection margin " + fixed(k.switching.rejection_margin, 2) +
          (k.search.switching_tuned ? " (tuned)" : "") + ".</p>\n";
+  for (const Evaluation& e : fit.test_evaluations) out += evaluation_html(e);
   if (!fit.evaluation) return out + "<p>No leave-subjects-out evaluation was run.</p>\n";
-  const Evaluation& e = *fit.evaluation;
+  return out + evaluation_html(*fit.evaluation);
+}
+
+}  // namespace
+
+std::string evaluation_html(const Evaluation& e) {
   std::vector<std::vector<std::string>> acc;
   auto row = [&](const MethodScores& s) {
     acc.push_back({s.method, fixed(s.frame_accuracy(), 3),
@@ -165,19 +171,48 @@ std::string classifier_section(const FitResult& fit) {
   };
   row(e.classifier);
   for (const MethodScores& b : e.baselines) row(b);
-  out += "<h3>Leave-subjects-out accuracy (" + std::to_string(e.fold_subjects.size()) +
-         " folds)</h3>\n" +
-         html_table({"method", "per frame", "per frame after the window", "per clip (vote)",
-                     "model bytes"},
-                    acc);
-  out +=
-      "<h3>Confusion matrix, frames</h3>\n" + confusion_table(e.classifier.frames, e.class_names);
-  out += "<h3>Confusion matrix, clips (majority vote)</h3>\n" +
+  const bool lso = e.held_out.empty() || e.held_out == "leave-subjects-out";
+  std::string title =
+      lso ? "Leave-subjects-out accuracy (" + std::to_string(e.fold_subjects.size()) + " folds)"
+          : "Held-out test set: " + html_escape(e.held_out);
+  std::string out = "<h3>" + title + "</h3>\n";
+  if (!lso) {
+    std::string who;
+    for (const auto& fold : e.fold_subjects) {
+      for (const std::string& s : fold) who += (who.empty() ? "" : ", ") + s;
+    }
+    out += "<p class=\"note\">Trained on every example of the project, scored on " +
+           std::to_string(e.classifier.clips.total()) + " examples it never saw (" +
+           html_escape(who) + ").</p>\n";
+  }
+  out += html_table(
+      {"method", "per frame", "per frame after the window", "per clip (vote)", "model bytes"}, acc);
+  const std::string where = lso ? "" : " (" + html_escape(e.held_out) + ")";
+  out += "<h3>Confusion matrix, frames" + where + "</h3>\n" +
+         confusion_table(e.classifier.frames, e.class_names);
+  out += "<h3>Confusion matrix, clips (majority vote)" + where + "</h3>\n" +
          confusion_table(e.classifier.clips, e.class_names);
   return out;
 }
 
-}  // namespace
+std::string evaluation_report_html(const std::string& title,
+                                   const std::vector<Evaluation>& evaluations) {
+  std::string out =
+      "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>puppet evaluation: " +
+      html_escape(title) + "</title><style>" + kStyle +
+      "</style></head><body>\n<h1>Classifier evaluation: " + html_escape(title) + "</h1>\n";
+  for (const Evaluation& e : evaluations) out += evaluation_html(e);
+  return out + "</body></html>\n";
+}
+
+void write_evaluation_report(const std::string& dir, const std::string& title,
+                             const std::vector<Evaluation>& evaluations) {
+  nlohmann::json json = {{"project", title}, {"evaluations", nlohmann::json::array()}};
+  for (const Evaluation& e : evaluations) json["evaluations"].push_back(evaluation_json(e));
+  std::filesystem::create_directories(dir);
+  formats::write_file_atomic(dir + "/report.json", json.dump(2) + "\n");
+  formats::write_file_atomic(dir + "/report.html", evaluation_report_html(title, evaluations));
+}
 
 std::string report_html(const FitResult& fit) {
   std::string out = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>puppet report: " +

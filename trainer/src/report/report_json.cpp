@@ -135,6 +135,8 @@ json budget_json(const formats::ClassifierBudget& b) {
   }
 }
 
+}  // namespace
+
 json evaluation_json(const Evaluation& e) {
   json baselines = json::array();
   for (const MethodScores& b : e.baselines) baselines.push_back(scores_json(b));
@@ -147,12 +149,12 @@ json evaluation_json(const Evaluation& e) {
                        {"mean_dims", row.scores.mean_dims},
                        {"mean_bytes", row.scores.mean_bytes}});
   }
-  return {{"fold_subjects", e.fold_subjects},
-          {"window_frames", e.window_frames},
-          {"classifier", scores_json(e.classifier)},
-          {"baselines", baselines},
-          {"budget_table", budgets}};
+  return {{"held_out", e.held_out},           {"fold_subjects", e.fold_subjects},
+          {"window_frames", e.window_frames}, {"classifier", scores_json(e.classifier)},
+          {"baselines", baselines},           {"budget_table", budgets}};
 }
+
+namespace {
 
 json classifier_json(const FitResult& fit) {
   const TrainedClassifier& k = *fit.classifier;
@@ -190,6 +192,9 @@ json classifier_json(const FitResult& fit) {
                 {"best_score", k.search.best_score},
                 {"grid", grid}}}};
   if (fit.evaluation) out["evaluation"] = evaluation_json(*fit.evaluation);
+  json tests = json::array();
+  for (const Evaluation& e : fit.test_evaluations) tests.push_back(evaluation_json(e));
+  out["test_sets"] = tests;
   return out;
 }
 

@@ -116,9 +116,56 @@ FitPairsOptions regression_options(const formats::ProjectRegression& r) {
 
 std::vector<LabelledSequence> project_sequences(const formats::Project& project,
                                                 const ProjectData& data, std::size_t* moved) {
+  return example_sequences(project, data.examples, moved);
+}
+
+std::vector<int> mirror_classes(const formats::Project& project) {
+  std::vector<int> out(project.classes.size());
+  for (std::size_t c = 0; c < project.classes.size(); ++c) out[c] = static_cast<int>(c);
+  for (std::size_t c = 0; c < project.classes.size(); ++c) {
+    const std::string& other = project.classes[c].mirror;
+    if (other.empty()) continue;
+    for (std::size_t k = 0; k < project.classes.size(); ++k) {
+      if (project.classes[k].name != other) continue;
+      out[c] = static_cast<int>(k);
+      out[k] = static_cast<int>(c);  // naming it on one side is enough
+    }
+  }
+  return out;
+}
+
+ClassifierSettings project_classifier_settings(const formats::Project& project) {
+  ClassifierSettings s = settings_from_project(project.classifier);
+  for (std::size_t c = 0; c < project.classes.size(); ++c) {
+    if (project.classes[c].idle) s.idle_class = static_cast<int>(c);
+  }
+  s.mirror_class = mirror_classes(project);
+  return s;
+}
+
+std::vector<TestSet> test_sets(const formats::Project& project,
+                               const std::vector<ExampleMotion>& tests, const std::string& name,
+                               bool mirrored) {
+  std::vector<TestSet> out;
+  if (tests.empty()) return out;
+  out.push_back({name, example_sequences(project, tests)});
+  if (mirrored) {
+    const std::vector<int> mirror = mirror_classes(project);
+    TestSet m{name + ", mirrored", {}};
+    for (const LabelledSequence& s : out.front().sequences) {
+      m.sequences.push_back(mirrored_sequence(s, mirror));
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+std::vector<LabelledSequence> example_sequences(const formats::Project& project,
+                                                const std::vector<ExampleMotion>& examples,
+                                                std::size_t* moved) {
   SequenceOptions so;
   so.fps = kModelFps;
-  std::vector<LabelledSequence> sequences = class_sequences(data.examples, so);
+  std::vector<LabelledSequence> sequences = class_sequences(examples, so);
   std::size_t count = 0;
   int idle = -1;
   for (std::size_t c = 0; c < project.classes.size(); ++c) {
@@ -205,10 +252,16 @@ FitResult fit_project(const formats::Project& project, const FitOptions& options
                  : ""));
       }
     }
-    ClassifierSettings settings = settings_from_project(project.classifier);
-    settings.idle_class = r.idle_class;
+    const ClassifierSettings settings = project_classifier_settings(project);
     r.classifier = train_classifier(sequences, r.class_names, settings, options.progress);
     r.timings.classifier_s = step.lap();
+    if (options.evaluate && !r.data.tests.empty()) {
+      EvaluationSettings es;
+      es.classifier = settings;
+      es.baselines = options.baselines;
+      r.test_evaluations = held_out_evaluation(sequences, test_sets(project, r.data.tests, "test"),
+                                               r.class_names, es, options.progress, &*r.classifier);
+    }
     if (options.evaluate) {
       std::set<std::string> subjects;
       for (const LabelledSequence& s : sequences) subjects.insert(s.subject);

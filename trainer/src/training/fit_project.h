@@ -27,8 +27,8 @@ namespace puppet::trainer {
 constexpr double kModelFps = 30;
 
 struct FitOptions {
-  bool evaluate = true;    // run the leave-subjects-out evaluation (needs two subjects or more)
-  bool baselines = false;  // ... with the 1-NN and linear SVM baselines beside it
+  bool evaluate = true;       // run the leave-subjects-out evaluation (needs two subjects or more)
+  bool baselines = false;     // ... with the 1-NN and linear SVM baselines beside it
   bool budget_table = false;  // ... and once per budget of default_budget_table()
   ProgressFn progress;
 };
@@ -55,6 +55,8 @@ struct FitResult {
   std::size_t still_frames_moved = 0;                // still ends given to the idle class
   std::optional<TrainedClassifier> classifier;       // when the project has classes
   std::optional<Evaluation> evaluation;
+  // The classes' held-out `test` examples, and their mirror image, scored on the model above.
+  std::vector<Evaluation> test_evaluations;
   std::vector<std::string> notes;
   FitTimings timings;
 };
@@ -69,5 +71,20 @@ FitResult fit_project(const formats::Project& project, const FitOptions& options
 std::vector<LabelledSequence> project_sequences(const formats::Project& project,
                                                 const ProjectData& data,
                                                 std::size_t* moved = nullptr);
+// The same for any list of the project's example motions (its tests).
+std::vector<LabelledSequence> example_sequences(const formats::Project& project,
+                                                const std::vector<ExampleMotion>& examples,
+                                                std::size_t* moved = nullptr);
+
+// The classifier's settings for a project: [classifier], the idle class, the mirror classes.
+ClassifierSettings project_classifier_settings(const formats::Project& project);
+// Per class, the class its mirror image belongs to ([[class]] mirror; itself by default).
+std::vector<int> mirror_classes(const formats::Project& project);
+
+// Held-out test sets of example motions: "NAME" and, with `mirrored`, "NAME, mirrored" (each
+// example's mirror image, labelled with its class's mirror class).
+std::vector<TestSet> test_sets(const formats::Project& project,
+                               const std::vector<ExampleMotion>& tests, const std::string& name,
+                               bool mirrored = true);
 
 }  // namespace puppet::trainer

@@ -72,9 +72,12 @@ std::string subject_of(const formats::ClassExample& e, const formats::Recording&
   return dataset == r.metadata.end() ? subject->second : dataset->second + "/" + subject->second;
 }
 
-void load_examples(const formats::Project& project, std::size_t class_index, ProjectData& data) {
-  const formats::ProjectClass& cls = project.classes[class_index];
-  for (const formats::ClassExample& e : cls.examples) {
+}  // namespace
+
+void load_examples(const formats::Project& project, std::size_t class_index,
+                   const std::vector<formats::ClassExample>& examples,
+                   std::vector<ExampleMotion>& out) {
+  for (const formats::ClassExample& e : examples) {
     const formats::ProjectSource& where = e.file.file.source;
     const std::vector<std::string> files = formats::expand_example_files(e);
     if (files.empty()) fail_at(project, where, "no file matches '" + e.file.file.as_written + "'");
@@ -90,8 +93,7 @@ void load_examples(const formats::Project& project, std::size_t class_index, Pro
       if (r.frames.empty()) fail_at(project, where, name + " has no frames");
       if (e.segment.empty()) {
         const std::size_t last = r.frames.size() - 1;
-        data.examples.push_back(
-            {std::move(r), 0, last, static_cast<int>(class_index), subject, name});
+        out.push_back({std::move(r), 0, last, static_cast<int>(class_index), subject, name});
         continue;
       }
       std::size_t found = 0;
@@ -100,10 +102,9 @@ void load_examples(const formats::Project& project, std::size_t class_index, Pro
         labels += (labels.empty() ? "" : ", ") + s.label;
         if (s.label != e.segment) continue;
         ++found;
-        data.examples.push_back({r, s.first_frame, s.last_frame, static_cast<int>(class_index),
-                                 subject,
-                                 name + "#" + s.label + "[" + std::to_string(s.first_frame) + "-" +
-                                     std::to_string(s.last_frame) + "]"});
+        out.push_back({r, s.first_frame, s.last_frame, static_cast<int>(class_index), subject,
+                       name + "#" + s.label + "[" + std::to_string(s.first_frame) + "-" +
+                           std::to_string(s.last_frame) + "]"});
       }
       // A pattern may match files without the segment; a single named file must have it.
       if (!found && files.size() == 1) {
@@ -114,8 +115,6 @@ void load_examples(const formats::Project& project, std::size_t class_index, Pro
     }
   }
 }
-
-}  // namespace
 
 formats::Motion load_character_clip(const formats::Project& project,
                                     const formats::Character& character,
@@ -185,8 +184,9 @@ ProjectData load_project_data(const formats::Project& project) {
     data.pairs.push_back(std::move(pair));
   }
   for (std::size_t c = 0; c < project.classes.size(); ++c) {
-    load_examples(project, c, data);
     const formats::ProjectClass& cls = project.classes[c];
+    load_examples(project, c, cls.examples, data.examples);
+    load_examples(project, c, cls.test, data.tests);
     if (cls.clip) load_character_clip(project, data.character, *cls.clip);
     bool any = false;
     for (const ExampleMotion& e : data.examples) any = any || e.class_index == static_cast<int>(c);

@@ -38,10 +38,17 @@ struct ProjectData {
   formats::Character character;  // every clip of the project's character file
   std::vector<PairMotion> pairs;
   std::vector<ExampleMotion> examples;
-  std::vector<std::string> notes;  // what was decided while loading (subjects, patterns)
+  std::vector<ExampleMotion> tests;  // the classes' held-out `test` examples
+  std::vector<std::string> notes;    // what was decided while loading (subjects, patterns)
 };
 
 ProjectData load_project_data(const formats::Project& project);
+
+// The motions `examples` (a class's examples or tests) stand for, as class `class_index`,
+// appended to `out`. Throws FormatError at the example's key for a file that does not load.
+void load_examples(const formats::Project& project, std::size_t class_index,
+                   const std::vector<formats::ClassExample>& examples,
+                   std::vector<ExampleMotion>& out);
 
 // A character clip the project names (class clips, pair clips): from the character file or
 // another file of the same skeleton. Throws FormatError at `source` otherwise.

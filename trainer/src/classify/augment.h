@@ -1,0 +1,49 @@
+// Augmentation of the classifier's training examples (docs/classifier.md, "Augmentation"):
+// copies of each example as another performer might do it, each copy labelled as its
+// original (or as the original's mirror class) and remembering which example it came from,
+// so cross-validation keeps a copy in its original's fold and never scores a copy.
+//
+//   mirror  left and right swapped (x negated, every joint renamed by side), as the runtime's
+//           mirror does (docs/runtime/api.md): a left-handed visitor, a mirrored kiosk;
+//   tempo   the take resampled to last 1/f as long (f > 1 faster), labels carried along;
+//   size    every joint scaled by f about the point on the floor below the first frame's
+//           hips: a smaller or taller performer making the same motion.
+//
+// Augmented frames add training rows only: the reduced training set (k-means centres, as
+// many as the budget allows support vectors) keeps the model's cost where the budget puts it.
+#pragma once
+
+#include <vector>
+
+#include "classify/training_set.h"
+
+namespace puppet::trainer {
+
+struct AugmentSettings {
+  bool mirror = false;
+  std::vector<double> tempo;  // speed factors, one copy each (1 is skipped)
+  std::vector<double> size;   // body-size factors, one copy each (1 is skipped)
+
+  bool any() const { return mirror || !tempo.empty() || !size.empty(); }
+};
+
+// Kinect v1 frames with left and right swapped: x negated, each joint moved to its mirror.
+formats::UserFrame mirrored_frame(const formats::UserFrame& frame);
+
+// The sequence's mirror image; `mirror_class[c]` is the class a mirrored example of class c
+// belongs to (empty: every class is its own mirror).
+LabelledSequence mirrored_sequence(const LabelledSequence& sequence,
+                                   const std::vector<int>& mirror_class);
+// Played `speed` times as fast, at the same frame rate (`fps`).
+LabelledSequence tempo_sequence(const LabelledSequence& sequence, double speed, double fps = 30);
+// The performer scaled by `factor` about the floor point below the first frame's hips.
+LabelledSequence scaled_sequence(const LabelledSequence& sequence, double factor);
+
+// The sequences followed by their copies: first the mirror images (when asked), then each
+// tempo and size copy of every original and of every mirror image. A copy's `origin` is the
+// index of the original it came from; originals keep origin -1.
+std::vector<LabelledSequence> augment_sequences(const std::vector<LabelledSequence>& sequences,
+                                                const AugmentSettings& settings,
+                                                const std::vector<int>& mirror_class);
+
+}  // namespace puppet::trainer
