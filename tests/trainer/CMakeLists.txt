@@ -23,6 +23,7 @@ puppet_add_test(test_classify_scaling SOURCES test_classify_scaling.cpp LIBS pup
 puppet_add_test(test_classify_svm SOURCES test_classify_svm.cpp classify_fixtures.cpp LIBS puppet_trainer LibSVM::svm)
 puppet_add_test(test_classify_budget SOURCES test_classify_budget.cpp classify_fixtures.cpp LIBS puppet_trainer)
 puppet_add_test(test_classify_evaluation SOURCES test_classify_evaluation.cpp classify_fixtures.cpp LIBS puppet_trainer)
+puppet_add_test(test_classify_thin SOURCES test_classify_thin.cpp classify_fixtures.cpp LIBS puppet_trainer)
 puppet_add_test(test_classify_augment SOURCES test_classify_augment.cpp classify_fixtures.cpp LIBS puppet_trainer)
 puppet_add_test(test_classify_realdata SOURCES test_classify_realdata.cpp classify_realdata.cpp LIBS puppet_trainer REALDATA)
 add_executable(bench_classifier bench_classifier.cpp classify_realdata.cpp)

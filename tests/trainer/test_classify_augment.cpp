@@ -85,6 +85,42 @@ TEST_CASE("augment: a larger or smaller performer has the same features") {
   }
 }
 
+TEST_CASE("augment: tilt, amplitude and noise copies") {
+  const LabelledSequence s = wave();
+  const LabelledSequence t = tilted_sequence(s, 10);
+  // A turn: distances from the sensor stay, heights change.
+  const auto& p = s.frames[40].position_mm[kv1::Head];
+  const auto& q = t.frames[40].position_mm[kv1::Head];
+  CHECK(std::sqrt(q.y * q.y + q.z * q.z) == Approx(std::sqrt(p.y * p.y + p.z * p.z)));
+  CHECK(q.y != Approx(p.y));
+  // Amplitude 2: the hand twice as far from its mean place about the hips; 1 is the original.
+  const LabelledSequence a1 = amplitude_sequence(s, 1);
+  CHECK(a1.frames[40].position_mm[kv1::HandRight].x ==
+        Approx(s.frames[40].position_mm[kv1::HandRight].x));
+  const LabelledSequence a2 = amplitude_sequence(s, 2);
+  const auto spread = [](const LabelledSequence& seq) {
+    double lo = 1e9, hi = -1e9;
+    for (const auto& f : seq.frames) {
+      lo = std::min(lo, f.position_mm[kv1::HandRight].x - f.position_mm[kv1::HipRight].x);
+      hi = std::max(hi, f.position_mm[kv1::HandRight].x - f.position_mm[kv1::HipRight].x);
+    }
+    return hi - lo;
+  };
+  CHECK(spread(a2) == Approx(2 * spread(s)).epsilon(0.01));
+  // Noise: every tracked coordinate moves, about 1 % of joint frames start a 5-frame drop.
+  const LabelledSequence n = noisy_sequence(s, 10, 3);
+  std::size_t lost = 0, joints = 0;
+  for (std::size_t i = 0; i < n.frames.size(); ++i) {
+    for (std::size_t j = 0; j < n.frames[i].state.size(); ++j) {
+      ++joints;
+      lost += n.frames[i].state[j] == formats::TrackingState::NotTracked;
+    }
+  }
+  CHECK(lost > 0);
+  CHECK(lost < joints / 8);
+  CHECK(noisy_sequence(s, 10, 3).frames[40].position_mm[5].x == n.frames[40].position_mm[5].x);
+}
+
 TEST_CASE("augment: copies follow their original's fold and are never held out") {
   auto set = test::synthetic_training_set(3, 1, 40, 0, 5);
   AugmentSettings aug;
@@ -128,6 +164,7 @@ TEST_CASE("augment: a mirrored test set is recognised once the mirror is trained
   es.baselines = false;
   es.classifier.switch_frames = 2;
   es.classifier.rejection_margin = 0.1;
+  es.classifier.augment.mirror = false;
   const auto before = held_out_evaluation(train, {plain, mirrored}, names, es);
   es.classifier.augment.mirror = true;
   const auto after = held_out_evaluation(train, {plain, mirrored}, names, es);

@@ -44,6 +44,14 @@ void print_summary(const FitResult& r) {
         "C %g, gamma %g, switch after %zu frames, margin %g\n",
         r.class_names.size(), k.cost.input_dims, k.cost.dims, k.cost.support_vectors, k.cost.bytes,
         k.c, k.gamma, k.switching.switch_frames, k.switching.rejection_margin);
+    for (const std::string& w : k.warnings) std::printf("warning: %s\n", w.c_str());
+  }
+  for (const Evaluation& e : r.test_evaluations) {
+    const MethodScores& s = e.classifier;
+    std::printf(
+        "held-out %s (%zu examples): per frame %.3f, after the window %.3f, per clip %.3f\n",
+        e.held_out.c_str(), s.clips.total(), s.frame_accuracy(), s.frame_accuracy_after_window(),
+        s.clip_accuracy());
   }
   if (r.evaluation) {
     const MethodScores& s = r.evaluation->classifier;

@@ -142,9 +142,12 @@ struct ProjectClassifier {
   bool still_ends_to_idle = true;
   // Augmentation of the training examples (docs/classifier.md, "Augmentation"); unset: the
   // trainer's measured default.
-  std::optional<bool> augment_mirror;                // add each example's mirror image
-  std::optional<std::vector<double>> augment_tempo;  // speed factors of resampled copies
-  std::optional<std::vector<double>> augment_size;   // body-size factors of scaled copies
+  std::optional<bool> augment_mirror;                    // add each example's mirror image
+  std::optional<std::vector<double>> augment_tempo;      // speed factors of resampled copies
+  std::optional<std::vector<double>> augment_size;       // body-size factors of scaled copies
+  std::optional<std::vector<double>> augment_tilt;       // the sensor tilted by these degrees
+  std::optional<std::vector<double>> augment_amplitude;  // motion amplitude factors
+  std::optional<std::vector<double>> augment_noise;      // tracker noise (mm), joints dropped
 };
 
 // A fixed choice of which user channel drives one character channel (default: the best

@@ -376,7 +376,7 @@ ClassifierBudget Reader::parse_budget(const toml::node& n, const std::string& ke
 void Reader::read_classifier(const Section& s, ProjectClassifier& c) const {
   check_keys(s, {"window", "budget", "switch_frames", "rejection_margin", "kernel", "C", "gamma",
                  "cross_validation", "folds", "still_ends", "augment_mirror", "augment_tempo",
-                 "augment_size"});
+                 "augment_size", "augment_tilt", "augment_amplitude", "augment_noise"});
   c.window = static_cast<std::size_t>(opt_integer(s, "window", 1, kMaxTomlCount).value_or(30));
   if (const toml::node* b = get(s, "budget")) c.budget = parse_budget(*b, s.key("budget"));
   c.switch_frames =
@@ -392,6 +392,9 @@ void Reader::read_classifier(const Section& s, ProjectClassifier& c) const {
   c.augment_mirror = opt_bool(s, "augment_mirror");
   c.augment_tempo = opt_number_array(s, "augment_tempo", 0.25, 4);
   c.augment_size = opt_number_array(s, "augment_size", 0.25, 4);
+  c.augment_tilt = opt_number_array(s, "augment_tilt", -45, 45);
+  c.augment_amplitude = opt_number_array(s, "augment_amplitude", 0.25, 4);
+  c.augment_noise = opt_number_array(s, "augment_noise", 0, 200);
 }
 
 void Reader::read_regression(const Section& s, ProjectRegression& r) const {

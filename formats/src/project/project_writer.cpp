@@ -155,6 +155,9 @@ std::string format_project(const Project& p) {
   };
   numbers("augment_tempo", k.augment_tempo);
   numbers("augment_size", k.augment_size);
+  numbers("augment_tilt", k.augment_tilt);
+  numbers("augment_amplitude", k.augment_amplitude);
+  numbers("augment_noise", k.augment_noise);
 
   const ProjectRegression& r = p.regression;
   w.header("[regression]");

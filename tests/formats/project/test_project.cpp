@@ -432,7 +432,8 @@ TEST_CASE("example file patterns expand to the matching files, sorted") {
 TEST_CASE("held-out test examples, mirror classes and augmentation round-trip") {
   const std::string text = std::string(kMinimal) +
                            "[classifier]\naugment_mirror = true\naugment_tempo = [0.8, 1.25]\n"
-                           "augment_size = [1]\n"
+                           "augment_size = [1]\naugment_tilt = [-10, 10]\n"
+                           "augment_amplitude = [0.7]\naugment_noise = [15]\n"
                            "[[class]]\nname = \"wave-left\"\nmirror = \"wave-right\"\n"
                            "examples = [\"l1.rec\"]\ntest = [\"l2.rec\", { file = \"s.rec\", "
                            "segment = \"wave-left\" }]\n"
@@ -450,6 +451,8 @@ TEST_CASE("held-out test examples, mirror classes and augmentation round-trip") 
   CHECK(p.classifier.augment_mirror == true);
   CHECK(p.classifier.augment_tempo == std::vector<double>{0.8, 1.25});
   CHECK(p.classifier.augment_size == std::vector<double>{1});
+  CHECK(p.classifier.augment_tilt == std::vector<double>{-10, 10});
+  CHECK(p.classifier.augment_noise == std::vector<double>{15});
   const std::string again = format_project(p);
   CHECK(parse_project(again, "p.toml", "/proj") == p);
   CHECK_THAT(again, Catch::Contains("[[class.test]]"));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include "model/joint_sets.h"
@@ -117,6 +118,100 @@ LabelledSequence scaled_sequence(const LabelledSequence& s, double factor) {
   return out;
 }
 
+LabelledSequence tilted_sequence(const LabelledSequence& s, double degrees) {
+  LabelledSequence out = copy_of(s, "tilt");
+  out.frames = s.frames;
+  out.frame_labels = s.frame_labels;
+  const double a = degrees * 3.14159265358979323846 / 180;
+  const double c = std::cos(a), sn = std::sin(a);
+  for (formats::UserFrame& f : out.frames) {
+    for (std::size_t j = 0; j < f.position_mm.size(); ++j) {
+      if (f.state[j] == formats::TrackingState::NotTracked) continue;
+      formats::Vec3& p = f.position_mm[j];
+      // A sensor pitched down by a sees the world turned up by a about its x axis.
+      p = {p.x, c * p.y + sn * p.z, -sn * p.y + c * p.z};
+    }
+  }
+  return out;
+}
+
+LabelledSequence amplitude_sequence(const LabelledSequence& s, double factor) {
+  LabelledSequence out = copy_of(s, "amplitude");
+  out.frames = s.frames;
+  out.frame_labels = s.frame_labels;
+  const std::size_t joints = formats::kinect_v1().size();
+  const auto hl = static_cast<std::size_t>(kv1::HipLeft);
+  const auto hr = static_cast<std::size_t>(kv1::HipRight);
+  auto root = [&](const formats::UserFrame& f) {
+    const formats::Vec3& l = f.position_mm[hl];
+    const formats::Vec3& r = f.position_mm[hr];
+    return formats::Vec3{(l.x + r.x) / 2, (l.y + r.y) / 2, (l.z + r.z) / 2};
+  };
+  auto has_root = [&](const formats::UserFrame& f) {
+    return f.state[hl] != formats::TrackingState::NotTracked &&
+           f.state[hr] != formats::TrackingState::NotTracked;
+  };
+  // The mean pose about the hips, per joint, over the frames that have the joint.
+  std::vector<formats::Vec3> mean(joints, formats::Vec3{0, 0, 0});
+  std::vector<double> count(joints, 0);
+  for (const formats::UserFrame& f : s.frames) {
+    if (f.position_mm.size() != joints || !has_root(f)) continue;
+    const formats::Vec3 r = root(f);
+    for (std::size_t j = 0; j < joints; ++j) {
+      if (f.state[j] == formats::TrackingState::NotTracked) continue;
+      const formats::Vec3& p = f.position_mm[j];
+      mean[j] = {mean[j].x + p.x - r.x, mean[j].y + p.y - r.y, mean[j].z + p.z - r.z};
+      count[j] += 1;
+    }
+  }
+  for (std::size_t j = 0; j < joints; ++j) {
+    if (count[j] > 0) mean[j] = {mean[j].x / count[j], mean[j].y / count[j], mean[j].z / count[j]};
+  }
+  for (formats::UserFrame& f : out.frames) {
+    if (f.position_mm.size() != joints || !has_root(f)) continue;
+    const formats::Vec3 r = root(f);
+    for (std::size_t j = 0; j < joints; ++j) {
+      if (f.state[j] == formats::TrackingState::NotTracked || j == hl || j == hr) continue;
+      formats::Vec3& p = f.position_mm[j];
+      const formats::Vec3& m = mean[j];
+      p = {r.x + m.x + factor * (p.x - r.x - m.x), r.y + m.y + factor * (p.y - r.y - m.y),
+           r.z + m.z + factor * (p.z - r.z - m.z)};
+    }
+  }
+  return out;
+}
+
+LabelledSequence noisy_sequence(const LabelledSequence& s, double sigma_mm, unsigned seed) {
+  LabelledSequence out = copy_of(s, "noise");
+  out.frames = s.frames;
+  out.frame_labels = s.frame_labels;
+  std::mt19937 rng(seed);
+  // mt19937's specified output, Box-Muller by hand: the same copies on every platform.
+  auto uniform = [&] { return (static_cast<double>(rng()) + 0.5) / 4294967296.0; };
+  auto gaussian = [&] {
+    return std::sqrt(-2 * std::log(uniform())) * std::cos(2 * 3.14159265358979323846 * uniform());
+  };
+  constexpr double kDropRate = 0.01;
+  constexpr std::size_t kDropFrames = 5;
+  std::vector<std::size_t> dropped;  // per joint, frames it stays lost
+  for (formats::UserFrame& f : out.frames) {
+    dropped.resize(f.position_mm.size(), 0);
+    for (std::size_t j = 0; j < f.position_mm.size(); ++j) {
+      if (f.state[j] == formats::TrackingState::NotTracked) continue;
+      if (dropped[j] == 0 && uniform() < kDropRate) dropped[j] = kDropFrames;
+      if (dropped[j] > 0) {
+        --dropped[j];
+        f.state[j] = formats::TrackingState::NotTracked;
+        f.position_mm[j] = {0, 0, 0};  // as the importers leave a joint with no position
+        continue;
+      }
+      formats::Vec3& p = f.position_mm[j];
+      p = {p.x + sigma_mm * gaussian(), p.y + sigma_mm * gaussian(), p.z + sigma_mm * gaussian()};
+    }
+  }
+  return out;
+}
+
 std::vector<LabelledSequence> augment_sequences(const std::vector<LabelledSequence>& sequences,
                                                 const AugmentSettings& settings,
                                                 const std::vector<int>& mirror_class) {
@@ -138,6 +233,16 @@ std::vector<LabelledSequence> augment_sequences(const std::vector<LabelledSequen
     }
     for (double f : settings.size) {
       if (f != 1) out.push_back(scaled_sequence(b, f));
+    }
+    for (double d : settings.tilt_deg) {
+      if (d != 0) out.push_back(tilted_sequence(b, d));
+    }
+    for (double f : settings.amplitude) {
+      if (f != 1) out.push_back(amplitude_sequence(b, f));
+    }
+    for (double mm : settings.noise_mm) {
+      if (mm > 0)
+        out.push_back(noisy_sequence(b, mm, settings.seed + static_cast<unsigned>(out.size())));
     }
   }
   return out;

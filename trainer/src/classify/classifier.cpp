@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "classify/grid_search.h"
+#include "classify/thin_project.h"
 
 namespace puppet::trainer {
 
@@ -99,6 +100,9 @@ ClassifierSettings settings_from_project(const formats::ProjectClassifier& proje
   s.augment.mirror = project.augment_mirror.value_or(s.augment.mirror);
   s.augment.tempo = project.augment_tempo.value_or(s.augment.tempo);
   s.augment.size = project.augment_size.value_or(s.augment.size);
+  s.augment.tilt_deg = project.augment_tilt.value_or(s.augment.tilt_deg);
+  s.augment.amplitude = project.augment_amplitude.value_or(s.augment.amplitude);
+  s.augment.noise_mm = project.augment_noise.value_or(s.augment.noise_mm);
   return s;
 }
 
@@ -202,6 +206,13 @@ TrainedClassifier train_classifier_on_table(const FeatureTable& table,
       }
       out.search.best_score = best_score;
     }
+  }
+
+  if (!folds.empty()) {
+    const Confusion cv = fold_confusion(folds, table, k, best);
+    out.warnings = thin_project_warnings(table, class_names, s.idle_class, &cv);
+  } else {
+    out.warnings = thin_project_warnings(table, class_names, s.idle_class, nullptr);
   }
 
   // The final model on every row: fewer centres until the support vectors fit the budget

@@ -101,6 +101,8 @@ struct TrainedClassifier {
   SearchReport search;
   std::size_t training_rows = 0;    // labelled frames with a body
   std::size_t training_points = 0;  // what the SVM trained on (k-means centres)
+  // What the trainer says when the project is thin (thin_project.h), before a model is used.
+  std::vector<std::string> warnings;
 
   // The scaled and reduced input the SVM sees.
   Eigen::VectorXd svm_input(const std::vector<double>& features) const;

@@ -33,6 +33,11 @@ SvmParams fold_params(const FoldParams& params, const PreparedFold& fold) {
 
 double score_folds(const std::vector<PreparedFold>& folds, const FeatureTable& table,
                    std::size_t classes, const FoldParams& params) {
+  return fold_confusion(folds, table, classes, params).balanced_accuracy();
+}
+
+Confusion fold_confusion(const std::vector<PreparedFold>& folds, const FeatureTable& table,
+                         std::size_t classes, const FoldParams& params) {
   Confusion confusion(classes);
   for (const PreparedFold& p : folds) {
     const SvmModel m = train_svm(p.chain.train_x, p.chain.train_y, fold_params(params, p));
@@ -41,7 +46,7 @@ double score_folds(const std::vector<PreparedFold>& folds, const FeatureTable& t
                     m.predict(p.test_x.row(static_cast<Eigen::Index>(i)).transpose()));
     }
   }
-  return confusion.balanced_accuracy();
+  return confusion;
 }
 
 void held_out_decisions(const std::vector<PreparedFold>& folds, const FeatureTable& table,

@@ -9,6 +9,7 @@
 #include "classify/folds.h"
 #include "classify/model_fit.h"
 #include "classify/progress.h"
+#include "classify/scores.h"
 #include "classify/switching.h"
 #include "classify/training_set.h"
 
@@ -33,6 +34,10 @@ struct FoldParams {
 
 SvmParams fold_params(const FoldParams& params, const PreparedFold& fold);
 
+// The held-out frames the grid search scores, answered by each fold's SVM.
+Confusion fold_confusion(const std::vector<PreparedFold>& folds, const FeatureTable& table,
+                         std::size_t classes, const FoldParams& params);
+// Their balanced accuracy.
 double score_folds(const std::vector<PreparedFold>& folds, const FeatureTable& table,
                    std::size_t classes, const FoldParams& params);
 

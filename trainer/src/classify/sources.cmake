@@ -17,6 +17,7 @@ target_sources(puppet_trainer PRIVATE
   src/classify/switching.cpp
   src/classify/grid_search.cpp
   src/classify/classifier.cpp
+  src/classify/thin_project.cpp
   src/classify/nearest_neighbour.cpp
   src/classify/evaluation.cpp
   src/classify/evaluation_text.cpp

@@ -155,6 +155,9 @@ std::string classifier_section(const FitResult& fit) {
          ". Switching: " + std::to_string(k.switching.switch_frames) +
          " frames in a row, rejection margin " + fixed(k.switching.rejection_margin, 2) +
          (k.search.switching_tuned ? " (tuned)" : "") + ".</p>\n";
+  if (!k.warnings.empty()) {
+    out += "<p><b>The project is thin:</b></p>\n" + list_items(k.warnings);
+  }
   for (const Evaluation& e : fit.test_evaluations) out += evaluation_html(e);
   if (!fit.evaluation) return out + "<p>No leave-subjects-out evaluation was run.</p>\n";
   return out + evaluation_html(*fit.evaluation);

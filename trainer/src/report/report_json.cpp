@@ -185,6 +185,7 @@ json classifier_json(const FitResult& fit) {
               {"switching_tuned", k.search.switching_tuned},
               {"training_rows", k.training_rows},
               {"training_points", k.training_points},
+              {"warnings", k.warnings},
               {"search",
                {{"searched", k.search.searched},
                 {"by_subject", k.search.by_subject},
