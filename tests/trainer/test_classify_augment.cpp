@@ -133,6 +133,17 @@ TEST_CASE("augment: copies follow their original's fold and are never held out")
     REQUIRE(all[i].origin >= 0);
     CHECK(all[i].subject == set[static_cast<std::size_t>(all[i].origin)].subject);
   }
+  // Paired: only the classes that mirror to another class (1 and 2 here) get copies.
+  AugmentSettings paired;
+  paired.mirror_paired = true;
+  const auto some = augment_sequences(set, paired, {0, 2, 1, 3});
+  std::size_t handed = 0;
+  for (const auto& s : set) handed += s.label == 1 || s.label == 2;
+  REQUIRE(some.size() == set.size() + handed);
+  for (std::size_t i = set.size(); i < some.size(); ++i) {
+    const int from = set[static_cast<std::size_t>(some[i].origin)].label;
+    CHECK(some[i].label == (from == 1 ? 2 : 1));
+  }
   const FeatureTable table = build_feature_table(all, {});
   for (auto kind : {formats::CrossValidation::BySubject, formats::CrossValidation::KFold}) {
     const Folds folds = make_folds(table, kind, 3, 1);

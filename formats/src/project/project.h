@@ -124,6 +124,9 @@ struct ClassifierBudget {
 };
 
 enum class CrossValidation { BySubject, KFold };
+// Which examples mirror augmentation copies: none, those of classes that name another class
+// as their mirror (left and right pairs), or all.
+enum class AugmentMirror { Off, Paired, All };
 enum class SvmKernel { Rbf, Linear };
 
 struct ProjectClassifier {
@@ -142,7 +145,7 @@ struct ProjectClassifier {
   bool still_ends_to_idle = true;
   // Augmentation of the training examples (docs/classifier.md, "Augmentation"); unset: the
   // trainer's measured default.
-  std::optional<bool> augment_mirror;                    // add each example's mirror image
+  std::optional<AugmentMirror> augment_mirror;           // add examples' mirror images
   std::optional<std::vector<double>> augment_tempo;      // speed factors of resampled copies
   std::optional<std::vector<double>> augment_size;       // body-size factors of scaled copies
   std::optional<std::vector<double>> augment_tilt;       // the sensor tilted by these degrees

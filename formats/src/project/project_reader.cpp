@@ -389,7 +389,17 @@ void Reader::read_classifier(const Section& s, ProjectClassifier& c) const {
       static_cast<CrossValidation>(choice(s, "cross_validation", {"by-subject", "k-fold"}, 0));
   c.folds = static_cast<std::size_t>(opt_integer(s, "folds", 2, 1000).value_or(5));
   c.still_ends_to_idle = choice(s, "still_ends", {"idle", "keep"}, 0) == 0;
-  c.augment_mirror = opt_bool(s, "augment_mirror");
+  if (const toml::node* m = get(s, "augment_mirror")) {
+    if (m->is_boolean()) {
+      c.augment_mirror = m->as_boolean()->get() ? AugmentMirror::All : AugmentMirror::Off;
+    } else if (m->is_string() && m->as_string()->get() == "paired") {
+      c.augment_mirror = AugmentMirror::Paired;
+    } else {
+      fail(toml_line(*m), s.key("augment_mirror"),
+           std::string("expected true, false or \"paired\", found ") +
+               (m->is_string() ? shown(m->as_string()->get()) : toml_type_name(*m)));
+    }
+  }
   c.augment_tempo = opt_number_array(s, "augment_tempo", 0.25, 4);
   c.augment_size = opt_number_array(s, "augment_size", 0.25, 4);
   c.augment_tilt = opt_number_array(s, "augment_tilt", -45, 45);

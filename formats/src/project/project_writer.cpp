@@ -146,7 +146,11 @@ std::string format_project(const Project& p) {
   w.str("cross_validation", k.cross_validation == CrossValidation::KFold ? "k-fold" : "by-subject");
   w.integer("folds", k.folds);
   w.str("still_ends", k.still_ends_to_idle ? "idle" : "keep");
-  if (k.augment_mirror) w.boolean("augment_mirror", *k.augment_mirror);
+  if (k.augment_mirror == AugmentMirror::Paired) {
+    w.str("augment_mirror", "paired");
+  } else if (k.augment_mirror) {
+    w.boolean("augment_mirror", *k.augment_mirror == AugmentMirror::All);
+  }
   auto numbers = [&](const char* key, const std::optional<std::vector<double>>& v) {
     if (!v) return;
     std::string text = "[";

@@ -448,7 +448,11 @@ TEST_CASE("held-out test examples, mirror classes and augmentation round-trip") 
   CHECK(p.classes[0].test[0].file.file.source.key == "class[0].test[0]");
   CHECK(p.classes[0].test[1].segment == "wave-left");
   CHECK(p.classes[1].test.size() == 1);
-  CHECK(p.classifier.augment_mirror == true);
+  CHECK(p.classifier.augment_mirror == AugmentMirror::All);
+  Project paired = parse_project(
+      std::string(kMinimal) + "[classifier]\naugment_mirror = \"paired\"\n", "p.toml", "");
+  CHECK(paired.classifier.augment_mirror == AugmentMirror::Paired);
+  CHECK(parse_project(format_project(paired), "p.toml", "") == paired);
   CHECK(p.classifier.augment_tempo == std::vector<double>{0.8, 1.25});
   CHECK(p.classifier.augment_size == std::vector<double>{1});
   CHECK(p.classifier.augment_tilt == std::vector<double>{-10, 10});
@@ -472,6 +476,8 @@ TEST_CASE("held-out test examples, mirror classes and augmentation round-trip") 
       "[[class]]\nname = \"b\"\nmirror = \"c\"\nexamples = [\"x.rec\"]\n"
       "[[class]]\nname = \"c\"\nexamples = [\"x.rec\"]\n",
       7, {"class[0].mirror", "names 'c' as its mirror"});
+  expect_error("[classifier]\naugment_mirror = \"left\"\n", 6,
+               {"classifier.augment_mirror", "true, false or \"paired\""});
   expect_error("[classifier]\naugment_tempo = [0.8, 0]\n", 6,
                {"classifier.augment_tempo[1]", "must lie in"});
   expect_error("[[class]]\nname = \"a\"\nexamples = [\"x.rec\"]\ntest = [3]\n", 8,

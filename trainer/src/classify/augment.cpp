@@ -220,9 +220,11 @@ std::vector<LabelledSequence> augment_sequences(const std::vector<LabelledSequen
   if (!settings.any()) return out;
   std::vector<LabelledSequence> bases = out;
   for (std::size_t i = 0; i < bases.size(); ++i) bases[i].origin = static_cast<int>(i);
-  if (settings.mirror) {
+  if (settings.mirror || settings.mirror_paired) {
     for (std::size_t i = 0; i < sequences.size(); ++i) {
-      bases.push_back(mirrored_sequence(bases[i], mirror_class));
+      const int label = sequences[i].label;
+      const bool paired = label >= 0 && mirror_label(label, mirror_class) != label;
+      if (settings.mirror || paired) bases.push_back(mirrored_sequence(bases[i], mirror_class));
     }
     out.insert(out.end(), bases.begin() + static_cast<std::ptrdiff_t>(sequences.size()),
                bases.end());

@@ -25,11 +25,13 @@
 
 namespace puppet::trainer {
 
-// The defaults are measured (docs/classifier.md, "Augmentation"): all off. The mirror wins
-// the mirrored sets but costs right-handed ones at the default budget; the others measured no
-// gain beyond the proxies' noise.
+// The defaults are measured (docs/classifier.md, "Augmentation"): the mirror images of
+// left/right class pairs only. Every example's mirror wins the mirrored sets but costs
+// right-handed ones at the default budget; the others measured no gain beyond the proxies'
+// noise.
 struct AugmentSettings {
-  bool mirror = false;
+  bool mirror = false;            // every example's mirror image
+  bool mirror_paired = true;      // ... only of classes whose mirror class is another class
   std::vector<double> tempo;      // speed factors, one copy each (1 is skipped)
   std::vector<double> size;       // body-size factors, one copy each (1 is skipped)
   std::vector<double> tilt_deg;   // sensor pitch, one copy each (0 is skipped)
@@ -38,8 +40,8 @@ struct AugmentSettings {
   unsigned seed = 1;
 
   bool any() const {
-    return mirror || !tempo.empty() || !size.empty() || !tilt_deg.empty() || !amplitude.empty() ||
-           !noise_mm.empty();
+    return mirror || mirror_paired || !tempo.empty() || !size.empty() || !tilt_deg.empty() ||
+           !amplitude.empty() || !noise_mm.empty();
   }
 };
 
@@ -62,7 +64,8 @@ LabelledSequence amplitude_sequence(const LabelledSequence& sequence, double fac
 // Tracker noise of `sigma_mm` and dropped joints, deterministic for `seed`.
 LabelledSequence noisy_sequence(const LabelledSequence& sequence, double sigma_mm, unsigned seed);
 
-// The sequences followed by their copies: first the mirror images (when asked), then each
+// The sequences followed by their copies: first the mirror images (when asked: of all, or of
+// those whose class mirrors to another), then each
 // tempo, size, tilt, amplitude and noise copy of every original and of every mirror image. A copy's
 // `origin` is the index of the original it came from; originals keep origin -1.
 std::vector<LabelledSequence> augment_sequences(const std::vector<LabelledSequence>& sequences,

@@ -97,7 +97,10 @@ ClassifierSettings settings_from_project(const formats::ProjectClassifier& proje
   s.folds = project.folds;
   s.switch_frames = project.switch_frames;
   s.rejection_margin = project.rejection_margin;
-  s.augment.mirror = project.augment_mirror.value_or(s.augment.mirror);
+  if (project.augment_mirror) {
+    s.augment.mirror = *project.augment_mirror == formats::AugmentMirror::All;
+    s.augment.mirror_paired = *project.augment_mirror == formats::AugmentMirror::Paired;
+  }
   s.augment.tempo = project.augment_tempo.value_or(s.augment.tempo);
   s.augment.size = project.augment_size.value_or(s.augment.size);
   s.augment.tilt_deg = project.augment_tilt.value_or(s.augment.tilt_deg);
