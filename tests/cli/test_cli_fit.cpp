@@ -90,6 +90,29 @@ TEST_CASE("puppet-train eval --test scores held-out files and their mirror image
   CHECK(unlabelled.exit_code == 1);
 }
 
+TEST_CASE("a project's [[class]] test examples: fit prints and reports them, eval scores them") {
+  const test::TinyProject tiny = test::make_tiny_project(test::scratch_dir("cli_fit_test_set"));
+  std::string toml = tiny.toml;
+  const std::string line = "examples = [\"raise.rec\"]\n";
+  toml.replace(toml.find(line), line.size(), line + "test = [\"raise.rec\"]\n");
+  formats::write_file_atomic(tiny.dir + "/tiny.toml", toml);
+  const test::RunResult fit = test::run_tool(
+      "puppet-train", {"fit", tiny.dir + "/tiny.toml", "--report", tiny.dir + "/report"});
+  INFO(fit.out << fit.err);
+  REQUIRE(fit.exit_code == 0);
+  CHECK_THAT(fit.out, Catch::Contains("held-out test (1 examples)") &&
+                          Catch::Contains("held-out test, mirrored (1 examples)"));
+  const std::string html = formats::read_file(tiny.dir + "/report/report.html");
+  CHECK_THAT(html, Catch::Contains("Held-out test set: test</h3>"));
+  const auto json = nlohmann::json::parse(formats::read_file(tiny.dir + "/report/report.json"));
+  REQUIRE(json["classifier"]["test_sets"].size() == 2);
+  CHECK(json["classifier"]["test_sets"][1]["held_out"] == "test, mirrored");
+  const test::RunResult eval =
+      test::run_tool("puppet-train", {"eval", tiny.dir + "/tiny.toml", "--no-baselines"});
+  CHECK(eval.exit_code == 0);
+  CHECK_THAT(eval.out, Catch::Contains("== held-out test: 1 examples"));
+}
+
 TEST_CASE("a bad project exits 1 with the file, line and key, and writes no report") {
   const test::TinyProject tiny = test::make_tiny_project(test::scratch_dir("cli_fit_bad"));
   std::string toml = tiny.toml;
