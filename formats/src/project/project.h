@@ -107,6 +107,11 @@ struct ProjectClass {
   // At least one, except for the idle class when it takes the still ends of the others'
   // examples (ProjectClassifier::still_ends_to_idle).
   std::vector<ClassExample> examples;
+  // Held-out examples `eval` scores the trained model on; never trained on.
+  std::vector<ClassExample> test;
+  // The class a mirror image of this class's motion belongs to ("": this class): a left-hand
+  // wave mirrored is a right-hand wave. Mirror augmentation and mirrored test sets use it.
+  std::string mirror;
   ProjectSource source;
 };
 
@@ -119,6 +124,9 @@ struct ClassifierBudget {
 };
 
 enum class CrossValidation { BySubject, KFold };
+// Which examples mirror augmentation copies: none, those of classes that name another class
+// as their mirror (left and right pairs), or all.
+enum class AugmentMirror { Off, Paired, All };
 enum class SvmKernel { Rbf, Linear };
 
 struct ProjectClassifier {
@@ -135,6 +143,14 @@ struct ProjectClassifier {
   // after the action) trains the idle class instead of the example's own ("idle"), or stays
   // with the example ("keep"). Without an idle class there is nowhere to move them.
   bool still_ends_to_idle = true;
+  // Augmentation of the training examples (docs/classifier.md, "Augmentation"); unset: the
+  // trainer's measured default.
+  std::optional<AugmentMirror> augment_mirror;           // add examples' mirror images
+  std::optional<std::vector<double>> augment_tempo;      // speed factors of resampled copies
+  std::optional<std::vector<double>> augment_size;       // body-size factors of scaled copies
+  std::optional<std::vector<double>> augment_tilt;       // the sensor tilted by these degrees
+  std::optional<std::vector<double>> augment_amplitude;  // motion amplitude factors
+  std::optional<std::vector<double>> augment_noise;      // tracker noise (mm), joints dropped
 };
 
 // A fixed choice of which user channel drives one character channel (default: the best

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "classify/grid_search.h"
+#include "classify/thin_project.h"
 
 namespace puppet::trainer {
 
@@ -96,6 +97,15 @@ ClassifierSettings settings_from_project(const formats::ProjectClassifier& proje
   s.folds = project.folds;
   s.switch_frames = project.switch_frames;
   s.rejection_margin = project.rejection_margin;
+  if (project.augment_mirror) {
+    s.augment.mirror = *project.augment_mirror == formats::AugmentMirror::All;
+    s.augment.mirror_paired = *project.augment_mirror == formats::AugmentMirror::Paired;
+  }
+  s.augment.tempo = project.augment_tempo.value_or(s.augment.tempo);
+  s.augment.size = project.augment_size.value_or(s.augment.size);
+  s.augment.tilt_deg = project.augment_tilt.value_or(s.augment.tilt_deg);
+  s.augment.amplitude = project.augment_amplitude.value_or(s.augment.amplitude);
+  s.augment.noise_mm = project.augment_noise.value_or(s.augment.noise_mm);
   return s;
 }
 
@@ -142,7 +152,8 @@ TrainedClassifier train_classifier(const std::vector<LabelledSequence>& sequence
                                    const std::vector<std::string>& class_names,
                                    const ClassifierSettings& settings, const ProgressFn& progress) {
   report(progress, "features", 0, 1);
-  const FeatureTable table = build_feature_table(sequences, settings.features);
+  const FeatureTable table = build_feature_table(
+      augment_sequences(sequences, settings.augment, settings.mirror_class), settings.features);
   report(progress, "features", 1, 1);
   return train_classifier_on_table(table, class_names, settings, progress);
 }
@@ -198,6 +209,13 @@ TrainedClassifier train_classifier_on_table(const FeatureTable& table,
       }
       out.search.best_score = best_score;
     }
+  }
+
+  if (!folds.empty()) {
+    const Confusion cv = fold_confusion(folds, table, k, best);
+    out.warnings = thin_project_warnings(table, class_names, s.idle_class, &cv);
+  } else {
+    out.warnings = thin_project_warnings(table, class_names, s.idle_class, nullptr);
   }
 
   // The final model on every row: fewer centres until the support vectors fit the budget

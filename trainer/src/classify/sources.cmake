@@ -4,6 +4,7 @@ target_sources(puppet_trainer PRIVATE
   src/classify/body_normaliser.cpp
   src/classify/features.cpp
   src/classify/training_set.cpp
+  src/classify/augment.cpp
   src/classify/idle_leads.cpp
   src/classify/feature_scaling.cpp
   src/classify/dimension_reduction.cpp
@@ -16,6 +17,7 @@ target_sources(puppet_trainer PRIVATE
   src/classify/switching.cpp
   src/classify/grid_search.cpp
   src/classify/classifier.cpp
+  src/classify/thin_project.cpp
   src/classify/nearest_neighbour.cpp
   src/classify/evaluation.cpp
   src/classify/evaluation_text.cpp
