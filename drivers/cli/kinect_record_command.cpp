@@ -1,32 +1,41 @@
-// `puppet-run kinect record USER.rec --tracker TRACKER [--label NAME] [--seconds N]
-// [--countdown N] [--simulate DEPTH]`: the sensor's depth through the tracker (the live loop,
-// live_loop.h, over kinect_feed.h) into a user recording the trainer reads, one user frame
-// per sensor frame at its time. The countdown's frames go through the tracker (it learns the
-// empty room from them) but are not recorded; the take's first frame is at time 0. The file
-// is written whole, atomically, when the take ends (--seconds, the simulated file's end, an
-// unplug or Ctrl-C). Reference: docs/cli.md ("puppet-run kinect record").
+// `puppet-run kinect record USER.rec --tracker TRACKER [--label NAME] [--keys NAME,...]
+// [--seconds N] [--countdown N] [--simulate DEPTH]`: the sensor's depth through the tracker
+// (the live loop, live_loop.h, over kinect_feed.h) into a user recording the trainer reads,
+// one user frame per sensor frame at its time. The countdown's frames go through the tracker
+// (it learns the empty room from them) but are not recorded; the take's first frame is at
+// time 0. With --keys, keys 0-9 on stdin mark segments while recording (take_segments.h,
+// key_input.h); --label labels the frames no key's segment covers. The file is written
+// whole, atomically, when the take ends (--seconds, the simulated file's end, an unplug or
+// Ctrl-C). Reference: docs/cli.md ("puppet-run kinect record").
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include <unistd.h>
 
 #include "command.h"
 #include "core/files.h"
 #include "interrupt.h"
 #include "io/tracker_session.h"
+#include "key_input.h"
 #include "kinect_feed.h"
 #include "live_loop.h"
 #include "model/joint_sets.h"
 #include "recording/recording_checks.h"
 #include "recording/recording_format.h"
+#include "take_segments.h"
 
 namespace puppet::drivers::cli {
 namespace {
 
 struct TakeArgs {
   std::string out, tracker, label, seconds, countdown = "3", simulate;
+  std::string keys;
+  bool with_keys = false;  // --keys given (even as "", which is refused)
   double mm_per_count = formats::kMsrMillimetresPerCount;
 };
 
@@ -47,39 +56,73 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// One line for the performer on stderr. On a terminal it starts by going back over the
+// status line (status_line.h), padded past its width, so the status line is not left
+// half-overwritten; the status line is rewritten below it at its next update.
+void tell(const std::string& line) {
+  if (::isatty(STDERR_FILENO) == 1) {
+    std::fprintf(stderr, "\rpuppet-run: %-68s\n", line.c_str());
+  } else {
+    std::fprintf(stderr, "puppet-run: %s\n", line.c_str());
+  }
+}
+
 // The loop's frames after the countdown as the take's user frames, times from the take's
-// first frame; the countdown announced on stderr once a second.
+// first frame; the countdown announced on stderr once a second. With keys, what stdin holds
+// is taken at every frame, countdown included, and stamped with the take's frame the loop is
+// at (0 during the countdown: a key pressed then starts its segment with the take).
 class TakeRecorder : public TrackedFrameSink {
  public:
-  TakeRecorder(std::uint64_t countdown_frames, double fps, const std::string& label)
+  TakeRecorder(std::uint64_t countdown_frames, double fps, const std::string& label, KeyInput* keys,
+               KeySegments& segments)
       : countdown_(countdown_frames),
         fps_(static_cast<std::uint64_t>(std::lround(fps))),
-        label_(label) {}
+        label_(label),
+        keys_(keys),
+        segments_(segments) {}
 
   void take(const puppet_user_frame& user, std::uint64_t number, double time_s) override {
+    if (number == 0 && keys_) tell_keys();
     if (number < countdown_) {
       const std::uint64_t left = countdown_ - number;
       if (number == 0 || left % fps_ == 0) {
-        std::fprintf(stderr, "puppet-run: recording in %llu s\n",
-                     static_cast<unsigned long long>((left + fps_ - 1) / fps_));
+        tell("recording in " + std::to_string((left + fps_ - 1) / fps_) + " s");
       }
-      return;
-    }
-    if (frames.empty()) {
+    } else if (frames.empty()) {
       start_ = time_s;
-      std::fprintf(stderr, "puppet-run: recording%s%s (Ctrl-C stops)\n", label_.empty() ? "" : " ",
-                   label_.c_str());
+      tell("recording" + (label_.empty() ? "" : " " + label_) + " (Ctrl-C stops)");
     }
-    frames.push_back(io::user_frame_of(user, time_s - start_));
+    if (keys_) {
+      const double at = frames.empty() ? 0 : time_s - start_;
+      for (char key : keys_->take()) {
+        if (const std::string said = segments_.key(key, frames.size(), at); !said.empty()) {
+          tell(said);
+        }
+      }
+    }
+    if (number >= countdown_) frames.push_back(io::user_frame_of(user, time_s - start_));
   }
   void finish() override {}  // the command writes the file once the sensor is stopped
-  std::string status() const override { return label_; }
+  std::string status() const override {
+    const std::string open = segments_.open_label();
+    return open.empty() ? label_ : open;
+  }
 
   std::vector<formats::UserFrame> frames;
 
  private:
+  void tell_keys() const {
+    std::string line = "keys";
+    for (std::size_t k = 0; k < segments_.labels().size(); ++k) {
+      line += " " + std::to_string(k + 1) + " " + segments_.labels()[k] + ",";
+    }
+    tell(line + " 0 ends a segment");
+  }
+
   std::uint64_t countdown_, fps_;
   std::string label_;
+  KeyInput* keys_;
+  KeySegments& segments_;
   double start_ = 0;
 };
 
@@ -93,8 +136,9 @@ void print_take(const formats::Recording& r, const std::string& path, double cou
       static_cast<unsigned long long>(countdown_frames), users.present,
       users.tracked_per_frame(r.frames.size()));
   for (const formats::Segment& s : r.segments) {
-    std::printf("segment \"%s\": frames %zu to %zu\n", s.label.c_str(), s.first_frame,
-                s.last_frame);
+    std::printf("segment \"%s\": frames %zu to %zu, %.2f to %.2f s\n", s.label.c_str(),
+                s.first_frame, s.last_frame, r.frames[s.first_frame].time_s,
+                r.frames[s.last_frame].time_s);
   }
 }
 
@@ -109,6 +153,7 @@ void record_take(const KinectOptions& k, const TakeArgs& a) {
       !p.empty()) {
     throw std::invalid_argument("--label: " + p);  // refused now, not after the take
   }
+  KeySegments segments(a.with_keys ? parse_key_labels(a.keys) : std::vector<std::string>{});
   formats::check_writable(a.out);
   io::TrackerSession tracker(a.tracker);
   KinectFeed kinect(k);
@@ -120,11 +165,17 @@ void record_take(const KinectOptions& k, const TakeArgs& a) {
     const auto take = static_cast<std::uint64_t>(std::max(1L, std::lround(take_s * fps)));
     options.max_frames = countdown + take;
   }
-  TakeRecorder recorder(countdown, fps, a.label);
   LiveResult r;
+  std::vector<formats::UserFrame> frames;
   {
     const InterruptGuard interrupt;
+    // Stdin is only read (and a terminal only changed) when keys were asked for, and the
+    // terminal is put back however the loop ends.
+    std::optional<KeyInput> keys;
+    if (a.with_keys) keys.emplace();
+    TakeRecorder recorder(countdown, fps, a.label, keys ? &*keys : nullptr, segments);
     r = run_tracked_loop(kinect.feed(), tracker, recorder, options, interrupt.flag());
+    frames = std::move(recorder.frames);
   }
   kinect.stop();
 
@@ -135,9 +186,9 @@ void record_take(const KinectOptions& k, const TakeArgs& a) {
                                 : "simulated Kinect playing " + k.simulate_depth;
   take.metadata["tracker"] = a.tracker;
   take.metadata["fps_nominal"] = std::to_string(fps);
-  take.frames = std::move(recorder.frames);
+  take.frames = std::move(frames);
   if (!take.frames.empty()) {
-    if (!a.label.empty()) take.segments.push_back({a.label, 0, take.frames.size() - 1});
+    take.segments = segments.segments(take.frames.size(), a.label);
     formats::write_recording(a.out, take);  // a stop at any point leaves the file whole
     if (r.interrupted) {
       std::fprintf(stderr, "puppet-run: interrupted after %zu frames recorded; %s written\n",
@@ -162,7 +213,10 @@ void add_kinect_record(CLI::App& kinect, const std::shared_ptr<KinectOptions>& o
   record->add_option("USER", args->out, "the user recording to write (.rec)")->required();
   record->add_option("--tracker", args->tracker, "the tracker file that turns depth into a user")
       ->required();
-  record->add_option("--label", args->label, "one labelled segment over the whole take");
+  record->add_option("--label", args->label,
+                     "label the take (with --keys: the frames outside the keys' segments)");
+  CLI::Option* keys = record->add_option(
+      "--keys", args->keys, "NAME,NAME,...: keys 1-9 start a segment so labelled, 0 ends it");
   record->add_option("--seconds", args->seconds,
                      "stop after N seconds of recording (default: Ctrl-C)");
   record->add_option("--countdown", args->countdown,
@@ -171,7 +225,8 @@ void add_kinect_record(CLI::App& kinect, const std::shared_ptr<KinectOptions>& o
                      "a simulated Kinect whose USB traffic plays this depth file");
   record->add_option("--mm-per-count", args->mm_per_count, "MSR depth maps' millimetres per count")
       ->check(CLI::Range(0.1, 100.0));
-  record->callback([args, options, &exit_code] {
+  record->callback([args, options, keys, &exit_code] {
+    args->with_keys = keys->count() > 0;
     KinectOptions k = *options;
     if (!args->simulate.empty()) {
       k.simulate = true;

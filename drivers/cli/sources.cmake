@@ -4,6 +4,8 @@ target_sources(puppet-run PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/kinect_session.cpp
   ${CMAKE_CURRENT_LIST_DIR}/kinect_feed.cpp
   ${CMAKE_CURRENT_LIST_DIR}/kinect_record_command.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/key_input.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/take_segments.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runtime_frames.cpp
   ${CMAKE_CURRENT_LIST_DIR}/check_command.cpp

@@ -30,10 +30,11 @@ target_compile_definitions(test_cli_run_depth PRIVATE
   PUPPET_TINY_TRACKER_RECIPE="${PROJECT_SOURCE_DIR}/models/tracker/tiny.toml")
 add_dependencies(test_cli_run_depth puppet-run puppet-train)
 # puppet-run kinect record --simulate DEPTH: the simulated Kinect playing MSR depth through the
-# tiny tracker into a user recording; the countdown, --seconds, --label, Ctrl-C, refusals.
+# tiny tracker into a user recording; the countdown, --seconds, --label, Ctrl-C, refusals;
+# keys on stdin marking segments that fit trains from (the tiny project's critter).
 puppet_add_test(test_cli_kinect_record SOURCES test_cli_kinect_record.cpp cli_runner.cpp
                 tiny_tracker.cpp
-                LIBS puppet_formats LABELS drivers REALDATA)
+                LIBS puppet_formats puppet_training_fixtures LABELS drivers REALDATA)
 target_compile_definitions(test_cli_kinect_record PRIVATE
   PUPPET_TINY_TRACKER_RECIPE="${PROJECT_SOURCE_DIR}/models/tracker/tiny.toml")
 add_dependencies(test_cli_kinect_record puppet-run puppet-train)
@@ -47,3 +48,9 @@ add_dependencies(test_cli_match puppet-train)
 # The quick start's pipeline on the project's own sample, checked as a person would check it.
 puppet_add_test(test_sample_pipeline SOURCES test_sample_pipeline.cpp cli_runner.cpp LIBS puppet_formats)
 add_dependencies(test_sample_pipeline puppet-make-sample puppet-train puppet-run)
+# The rules by which keys 0-9 mark a take's segments (drivers/cli/take_segments.cpp, which is
+# puppet-run's own source: compiled in here so the rules are tested frame by frame).
+puppet_add_test(test_take_segments SOURCES test_take_segments.cpp
+                ${PROJECT_SOURCE_DIR}/drivers/cli/take_segments.cpp LIBS puppet_formats
+                LABELS drivers)
+target_include_directories(test_take_segments PRIVATE ${PROJECT_SOURCE_DIR}/drivers/cli)

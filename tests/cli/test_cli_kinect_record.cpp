@@ -4,19 +4,24 @@
 // frames are tracked but not recorded; every sensor frame after it is one user frame at the
 // sensor's time; --label makes the take one segment; --seconds stops it; Ctrl-C leaves the
 // file whole; refused arguments write nothing. The trainer's reader and inspect read it.
+// Keys 0-9 (--keys) written to its stdin while it records mark segments that a project's
+// `[[class.example]]` entries take and `puppet-train fit` trains from.
 #include <catch2/catch.hpp>
 
 #include <signal.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <thread>
 
 #include "cli_runner.h"
+#include "core/files.h"
 #include "depth/depth_maps.h"
 #include "recording/recording_format.h"
 #include "test_paths.h"
+#include "tiny_project.h"
 #include "tiny_tracker.h"
 
 using namespace puppet;
@@ -62,6 +67,23 @@ void check_times(const formats::Recording& r) {
   const double n = static_cast<double>(r.frames.size());
   CHECK(r.frames.back().time_s > (n - 2) / 30.0);
   CHECK(r.frames.back().time_s < (n - 1) / 30.0 + 1.0);
+}
+
+// A time as the command tells it ("3.20 s").
+std::string seconds(double t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f s", t);
+  return text;
+}
+
+// Segments in frame order, none overlapping another, each within the take.
+void check_segments(const formats::Recording& r) {
+  for (std::size_t i = 0; i < r.segments.size(); ++i) {
+    INFO("segment " << i);
+    CHECK(r.segments[i].first_frame <= r.segments[i].last_frame);
+    CHECK(r.segments[i].last_frame < r.frames.size());
+    if (i > 0) CHECK(r.segments[i].first_frame > r.segments[i - 1].last_frame);
+  }
 }
 
 }  // namespace
@@ -196,4 +218,162 @@ TEST_CASE("puppet-run kinect record: refused arguments exit 1 and write nothing"
   CHECK(wrong_kind.exit_code == 1);
   CHECK_THAT(wrong_kind.err, Catch::Contains(csv + ": kinect record writes a user recording"));
   CHECK_FALSE(fs::exists(csv));
+}
+
+TEST_CASE("puppet-run kinect record --keys: keys sent while recording mark the segments") {
+  const Inputs in = inputs("cli_kinect_record_keys");
+  // The take lands in a tiny project's folder, beside the critter the project drives.
+  const test::TinyProject tiny = test::make_tiny_project(in.dir);
+  const std::string take = in.dir + "/take.rec";
+  // A 2 s countdown leaves the take 108 frames (3.6 s), the person in every one.
+  bool started = false;
+  const test::RunResult run = test::run_tool_with_stdin(
+      "puppet-run",
+      {"kinect", "record", take, "--tracker", in.tracker, "--simulate", in.depth, "--countdown",
+       "2", "--keys", "wave,jump"},
+      [&](const test::RunningTool& tool) {
+        started = tool.wait_for_err("recording (Ctrl-C stops)\n", std::chrono::seconds(60));
+        if (!started) return;
+        tool.send("1");
+        std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+        tool.send("2\n");
+        std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+        tool.send("0");
+      });
+  INFO(run.out << run.err);
+  REQUIRE(started);
+  REQUIRE(run.exit_code == 0);
+  CHECK_THAT(run.err, Catch::Contains("keys 1 wave, 2 jump, 0 ends a segment\n"));
+
+  // The trainer's reader: two segments, in the order of the keys, the first ended where the
+  // second began, the second ended by 0 before the take's end.
+  const formats::Recording r = formats::read_recording(take);
+  REQUIRE(r.frames.size() == 108);
+  check_times(r);
+  for (const formats::UserFrame& f : r.frames) CHECK(present(f));
+  REQUIRE(r.segments.size() == 2);
+  check_segments(r);
+  const formats::Segment &wave = r.segments[0], &jump = r.segments[1];
+  CHECK(wave.label == "wave");
+  CHECK(jump.label == "jump");
+  CHECK(jump.first_frame == wave.last_frame + 1);
+  CHECK(jump.last_frame < r.frames.size() - 1);
+  // Each segment lasts about the second between its key and the next (a frame's delay at
+  // either end, and a loaded machine's scheduling).
+  for (const formats::Segment* s : {&wave, &jump}) {
+    INFO(s->label);
+    const double length = r.frames[s->last_frame + 1].time_s - r.frames[s->first_frame].time_s;
+    CHECK(length > 0.7);
+    CHECK(length < 1.6);
+  }
+  // Each key told on stderr at its frame's time, each segment in the summary.
+  CHECK_THAT(run.err, Catch::Contains("segment wave from " +
+                                      seconds(r.frames[wave.first_frame].time_s) + "\n"));
+  CHECK_THAT(run.err, Catch::Contains("segment jump from " +
+                                      seconds(r.frames[jump.first_frame].time_s) + "\n"));
+  CHECK_THAT(run.err, Catch::Contains("segment jump ends at " +
+                                      seconds(r.frames[jump.last_frame + 1].time_s) + "\n"));
+  for (const formats::Segment* s : {&wave, &jump}) {
+    CHECK_THAT(run.out, Catch::Contains("segment \"" + s->label + "\": frames " +
+                                        std::to_string(s->first_frame) + " to " +
+                                        std::to_string(s->last_frame) + ", "));
+  }
+
+  const test::RunResult inspect = run_tool("puppet-train", {"inspect", take});
+  INFO(inspect.out << inspect.err);
+  CHECK(inspect.exit_code == 0);
+  CHECK_THAT(inspect.out,
+             Catch::Contains("2 segments:\n  wave: frames " + std::to_string(wave.first_frame) +
+                             "-" + std::to_string(wave.last_frame) + "\n  jump: frames "));
+
+  // A project whose classes take the take's segments, as they are; fit trains from them.
+  formats::write_file_atomic(in.dir + "/keys.toml",
+                             "format = \"puppet-project\"\n"
+                             "version = 1\n"
+                             "[character]\n"
+                             "file = \"critter.bvh\"\n"
+                             "[[class]]\n"
+                             "name = \"wave\"\n"
+                             "[[class.example]]\n"
+                             "file = \"take.rec\"\n"
+                             "segment = \"wave\"\n"
+                             "[[class]]\n"
+                             "name = \"jump\"\n"
+                             "[[class.example]]\n"
+                             "file = \"take.rec\"\n"
+                             "segment = \"jump\"\n"
+                             "[classifier]\n"
+                             "window = 10\n"
+                             "cross_validation = \"k-fold\"\n"
+                             "folds = 2\n");
+  CHECK(fs::exists(tiny.character));
+  const std::string model = in.dir + "/keys.puppet";
+  const test::RunResult fit = run_tool("puppet-train", {"fit", in.dir + "/keys.toml", "-o", model});
+  INFO(fit.out << fit.err);
+  CHECK(fit.exit_code == 0);
+  CHECK_THAT(fit.out, Catch::Contains("classifier: 2 classes"));
+  CHECK(fs::exists(model));
+}
+
+TEST_CASE("puppet-run kinect record --keys --label: a key in the countdown, the rest labelled") {
+  const Inputs in = inputs("cli_kinect_record_keys_label");
+  const std::string take = in.dir + "/take.rec";
+  bool started = false;
+  const test::RunResult run = test::run_tool_with_stdin(
+      "puppet-run",
+      {"kinect", "record", take, "--tracker", in.tracker, "--simulate", in.depth, "--countdown",
+       "1", "--keys", "wave", "--label", "rest"},
+      [&](const test::RunningTool& tool) {
+        // Sent before the first frame: taken in the countdown, so they act on the take's
+        // first frame. Key 7 has no name; x is no key.
+        tool.send("7\nx1");
+        started = tool.wait_for_err("recording rest (Ctrl-C stops)\n", std::chrono::seconds(60));
+        if (!started) return;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+        tool.send("0");
+      });
+  INFO(run.out << run.err);
+  REQUIRE(started);
+  REQUIRE(run.exit_code == 0);
+  CHECK_THAT(run.err, Catch::Contains("key 7 has no name (--keys names keys 1 to 1): ignored\n"));
+  CHECK_THAT(run.err, Catch::Contains("key x ignored: 1 to 9 start a segment, 0 ends it\n"));
+  CHECK_THAT(run.err, Catch::Contains("segment wave from 0.00 s\n"));
+
+  // wave from the take's first frame to the 0; rest, the --label, over the frames after.
+  const formats::Recording r = formats::read_recording(take);
+  REQUIRE(r.frames.size() == 138);
+  REQUIRE(r.segments.size() == 2);
+  check_segments(r);
+  CHECK(r.segments[0].label == "wave");
+  CHECK(r.segments[0].first_frame == 0);
+  CHECK(r.segments[1].label == "rest");
+  CHECK(r.segments[1].first_frame == r.segments[0].last_frame + 1);
+  CHECK(r.segments[1].last_frame == r.frames.size() - 1);
+  CHECK_THAT(run.err, Catch::Contains("segment wave ends at " +
+                                      seconds(r.frames[r.segments[1].first_frame].time_s) + "\n"));
+}
+
+TEST_CASE("puppet-run kinect record: refused --keys exit 1 and write nothing") {
+  const Inputs in = inputs("cli_kinect_record_keys_refused");
+  const std::string take = in.dir + "/take.rec";
+  auto record = [&](const std::string& keys) {
+    return run_tool("puppet-run", {"kinect", "record", take, "--tracker", in.tracker, "--simulate",
+                                   in.depth, "--keys", keys});
+  };
+  const std::pair<std::string, std::string> refused[] = {
+      {"", "--keys: give key 1's name, then key 2's, ..."},
+      {"a,b,c,d,e,f,g,h,i,j", "--keys: 10 names, but only keys 1 to 9 take one"},
+      {"wave,,jump", "--keys: key 2's name is empty"},
+      {"wave,", "--keys: key 2's name is empty"},
+      {"wave," + std::string(70000, 'j'),
+       "--keys: key 2's name: a segment label is 70000 bytes long (at most 65535)"},
+  };
+  for (const auto& [keys, message] : refused) {
+    INFO(keys.substr(0, 40));
+    const test::RunResult r = record(keys);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains(message));
+    CHECK(r.out.empty());
+  }
+  CHECK_FALSE(fs::exists(take));
 }
