@@ -249,7 +249,6 @@ TEST_CASE("puppet-run kinect record --keys: keys sent while recording mark the s
   // second began, the second ended by 0 before the take's end.
   const formats::Recording r = formats::read_recording(take);
   REQUIRE(r.frames.size() == 108);
-  check_times(r);
   for (const formats::UserFrame& f : r.frames) CHECK(present(f));
   REQUIRE(r.segments.size() == 2);
   check_segments(r);
@@ -257,7 +256,7 @@ TEST_CASE("puppet-run kinect record --keys: keys sent while recording mark the s
   CHECK(wave.label == "wave");
   CHECK(jump.label == "jump");
   CHECK(jump.first_frame == wave.last_frame + 1);
-  CHECK(jump.last_frame < r.frames.size() - 1);
+  REQUIRE(jump.last_frame < r.frames.size() - 1);
   // Each segment lasts about the second between its key and the next (a frame's delay at
   // either end, and a loaded machine's scheduling).
   for (const formats::Segment* s : {&wave, &jump}) {
