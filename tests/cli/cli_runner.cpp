@@ -1,6 +1,7 @@
 #include "cli_runner.h"
 
 #include <fcntl.h>
+#include <sys/ioctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,9 +24,11 @@ static std::string slurp(const std::string& path) {
 
 namespace {
 
-// `child_stdin`: -1 to inherit the test's stdin, else the fd the child reads as stdin.
-// `while_running` gets the child's id and its stderr file.
+// `child_stdin`: -1 to inherit the test's stdin, else the fd the child reads as stdin, and
+// with `controlling` its controlling terminal in a new session. `while_running` gets the
+// child's id and its stderr file.
 RunResult run(const std::string& program, const std::vector<std::string>& args, int child_stdin,
+              bool controlling,
               const std::function<void(int pid, const std::string& err_path)>& while_running) {
   static int counter = 0;
   // One folder per test process, so parallel test executables never share files.
@@ -35,7 +38,9 @@ RunResult run(const std::string& program, const std::vector<std::string>& args, 
   RunResult result;
   pid_t pid = fork();
   if (pid == 0) {
+    if (controlling) setsid();
     if (child_stdin >= 0) dup2(child_stdin, STDIN_FILENO);
+    if (controlling) ioctl(STDIN_FILENO, TIOCSCTTY, 0);
     std::signal(SIGPIPE, SIG_DFL);  // the test ignores it (send), the tool must not
     std::freopen(out_path.c_str(), "w", stdout);
     std::freopen(err_path.c_str(), "w", stderr);
@@ -60,7 +65,7 @@ RunResult run(const std::string& program, const std::vector<std::string>& args, 
 
 RunResult run_tool(const std::string& program, const std::vector<std::string>& args,
                    const std::function<void(int pid)>& while_running) {
-  return run(program, args, -1, [&](int pid, const std::string&) {
+  return run(program, args, -1, false, [&](int pid, const std::string&) {
     if (while_running) while_running(pid);
   });
 }
@@ -90,12 +95,24 @@ RunResult run_tool_with_stdin(const std::string& program, const std::vector<std:
   if (pipe2(pipe_fds, O_CLOEXEC) != 0) return {};
   // A child that has exited makes a write fail (EPIPE) rather than end the test.
   std::signal(SIGPIPE, SIG_IGN);
-  RunResult result = run(program, args, pipe_fds[0], [&](int pid, const std::string& err_path) {
-    close(pipe_fds[0]);
-    while_running(RunningTool(pid, pipe_fds[1], err_path));
-    close(pipe_fds[1]);
-  });
+  RunResult result =
+      run(program, args, pipe_fds[0], false, [&](int pid, const std::string& err_path) {
+        close(pipe_fds[0]);
+        while_running(RunningTool(pid, pipe_fds[1], err_path));
+        close(pipe_fds[1]);
+      });
   return result;
+}
+
+RunResult run_tool_on_terminal(const std::string& program, const std::vector<std::string>& args,
+                               int pty, int terminal,
+                               const std::function<void(const RunningTool&)>& while_running) {
+  // The child keeps only its stdin: neither side leaks into it under its own number.
+  fcntl(pty, F_SETFD, FD_CLOEXEC);
+  fcntl(terminal, F_SETFD, FD_CLOEXEC);
+  return run(program, args, terminal, true, [&](int pid, const std::string& err_path) {
+    while_running(RunningTool(pid, pty, err_path));
+  });
 }
 
 }  // namespace puppet::test

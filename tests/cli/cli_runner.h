@@ -20,13 +20,13 @@ struct RunResult {
 RunResult run_tool(const std::string& program, const std::vector<std::string>& args,
                    const std::function<void(int pid)>& while_running = {});
 
-// A run in progress whose stdin is a pipe from the test (run_tool_with_stdin).
+// A run in progress whose stdin the test writes to (run_tool_with_stdin, run_tool_on_terminal).
 class RunningTool {
  public:
   RunningTool(int pid, int stdin_fd, std::string err_path)
       : pid_(pid), stdin_fd_(stdin_fd), err_path_(std::move(err_path)) {}
   int pid() const { return pid_; }
-  // Writes `bytes` to the child's stdin; false when the child no longer reads it.
+  // Writes `bytes` to the child's stdin (typed on its terminal); false when that fails.
   bool send(const std::string& bytes) const;
   // Waits until what the child has written to stderr holds `text` (true) or `timeout` passes.
   bool wait_for_err(const std::string& text, std::chrono::milliseconds timeout) const;
@@ -40,5 +40,13 @@ class RunningTool {
 // (the child sees the end of its input) once `while_running` returns.
 RunResult run_tool_with_stdin(const std::string& program, const std::vector<std::string>& args,
                               const std::function<void(const RunningTool&)>& while_running);
+
+// run_tool with the child's stdin the pseudo-terminal `terminal` (its side `pty` opened by
+// openpty), made the child's controlling terminal in a session of its own, as a shell's
+// foreground job has it: `send` types on it. The test keeps both sides, to look at the
+// terminal's modes during the run and after it.
+RunResult run_tool_on_terminal(const std::string& program, const std::vector<std::string>& args,
+                               int pty, int terminal,
+                               const std::function<void(const RunningTool&)>& while_running);
 
 }  // namespace puppet::test

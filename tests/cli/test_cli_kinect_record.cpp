@@ -5,14 +5,21 @@
 // sensor's time; --label makes the take one segment; --seconds stops it; Ctrl-C leaves the
 // file whole; refused arguments write nothing. The trainer's reader and inspect read it.
 // Keys 0-9 (--keys) written to its stdin while it records mark segments that a project's
-// `[[class.example]]` entries take and `puppet-train fit` trains from.
+// `[[class.example]]` entries take and `puppet-train fit` trains from; on a terminal of its
+// own the keys act without Enter, are not echoed, and its modes are put back after Ctrl-C.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <pty.h>
 #include <signal.h>
+#include <termios.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <string>
 #include <thread>
 
@@ -350,6 +357,51 @@ TEST_CASE("puppet-run kinect record --keys --label: a key in the countdown, the 
   CHECK(r.segments[1].last_frame == r.frames.size() - 1);
   CHECK_THAT(run.err, Catch::Contains("segment wave ends at " +
                                       seconds(r.frames[r.segments[1].first_frame].time_s) + "\n"));
+}
+
+TEST_CASE("puppet-run kinect record --keys on a terminal: no Enter, no echo, modes put back") {
+  const Inputs in = inputs("cli_kinect_record_keys_terminal");
+  const std::string take = in.dir + "/take.rec";
+  int pty = -1, terminal = -1;
+  REQUIRE(openpty(&pty, &terminal, nullptr, nullptr, nullptr) == 0);
+  termios before{};
+  REQUIRE(tcgetattr(terminal, &before) == 0);
+  REQUIRE((before.c_lflag & ICANON) != 0);
+  REQUIRE((before.c_lflag & ECHO) != 0);
+  bool started = false;
+  termios during{};
+  const test::RunResult run = test::run_tool_on_terminal(
+      "puppet-run",
+      {"kinect", "record", take, "--tracker", in.tracker, "--simulate", in.depth, "--countdown",
+       "1", "--keys", "wave"},
+      pty, terminal, [&](const test::RunningTool& tool) {
+        started = tool.wait_for_err("recording (Ctrl-C stops)\n", std::chrono::seconds(60));
+        tcgetattr(terminal, &during);
+        tool.send("1");  // no newline: a key acts when pressed
+        if (started) tool.wait_for_err("segment wave from ", std::chrono::seconds(10));
+        tool.send("\x03");  // Ctrl-C, as the terminal turns it into SIGINT
+      });
+  INFO(run.out << run.err);
+  REQUIRE(started);
+  CHECK((during.c_lflag & (ICANON | ECHO)) == 0);
+  CHECK((during.c_lflag & ISIG) != 0);
+  termios after{};
+  REQUIRE(tcgetattr(terminal, &after) == 0);
+  CHECK(after.c_lflag == before.c_lflag);
+  CHECK(std::equal(std::begin(after.c_cc), std::end(after.c_cc), std::begin(before.c_cc)));
+  // Nothing was echoed back on the terminal (what the tool says goes to its stderr file).
+  fcntl(pty, F_SETFL, O_NONBLOCK);
+  char echoed[16];
+  CHECK(read(pty, echoed, sizeof echoed) <= 0);
+  close(pty);
+  close(terminal);
+
+  REQUIRE(run.exit_code == 0);
+  CHECK_THAT(run.err, Catch::Contains("interrupted after "));
+  const formats::Recording r = formats::read_recording(take);
+  REQUIRE(r.segments.size() == 1);
+  CHECK(r.segments[0].label == "wave");
+  CHECK(r.segments[0].last_frame == r.frames.size() - 1);
 }
 
 TEST_CASE("puppet-run kinect record: refused --keys exit 1 and write nothing") {
