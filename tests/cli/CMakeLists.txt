@@ -30,10 +30,11 @@ target_compile_definitions(test_cli_run_depth PRIVATE
   PUPPET_TINY_TRACKER_RECIPE="${PROJECT_SOURCE_DIR}/models/tracker/tiny.toml")
 add_dependencies(test_cli_run_depth puppet-run puppet-train)
 # puppet-run kinect record --simulate DEPTH: the simulated Kinect playing MSR depth through the
-# tiny tracker into a user recording; the countdown, --seconds, --label, Ctrl-C, refusals.
+# tiny tracker into a user recording; the countdown, --seconds, --label, Ctrl-C, refusals;
+# keys on stdin marking segments that fit trains from (the tiny project's critter).
 puppet_add_test(test_cli_kinect_record SOURCES test_cli_kinect_record.cpp cli_runner.cpp
                 tiny_tracker.cpp
-                LIBS puppet_formats LABELS drivers REALDATA)
+                LIBS puppet_formats puppet_training_fixtures LABELS drivers REALDATA)
 target_compile_definitions(test_cli_kinect_record PRIVATE
   PUPPET_TINY_TRACKER_RECIPE="${PROJECT_SOURCE_DIR}/models/tracker/tiny.toml")
 add_dependencies(test_cli_kinect_record puppet-run puppet-train)
@@ -62,3 +63,10 @@ set_tests_properties(test_cli_convert test_cli_run PROPERTIES FIXTURES_SETUP glt
 # The sample pipeline's outputs (the model, the sample, p4.glb and p4.bvh) also feed the OSC
 # receiver's and Blender's tests (tests/clients).
 set_tests_properties(test_sample_pipeline PROPERTIES FIXTURES_SETUP "gltf_outputs;sample_run")
+
+# The rules by which keys 0-9 mark a take's segments (drivers/cli/take_segments.cpp, which is
+# puppet-run's own source: compiled in here so the rules are tested frame by frame).
+puppet_add_test(test_take_segments SOURCES test_take_segments.cpp
+                ${PROJECT_SOURCE_DIR}/drivers/cli/take_segments.cpp LIBS puppet_formats
+                LABELS drivers)
+target_include_directories(test_take_segments PRIVATE ${PROJECT_SOURCE_DIR}/drivers/cli)
