@@ -11,6 +11,7 @@ add_library(puppet_formats STATIC
   src/model/motion.cpp
   src/model/joint_sets.cpp
   src/model/recording.cpp
+  src/model/world_pose.cpp
   src/inputs/inputs.cpp
 )
 target_include_directories(puppet_formats PUBLIC src)

@@ -14,6 +14,7 @@ packages=(
   libusb-1.0-0-dev umockdev libumockdev-dev
   libtinygltf-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   libcairo2-dev zlib1g-dev
+  libsdl2-dev xvfb  # kinect mimic's window, and the X server its test opens it on
 )
 for arg in "$@"; do
   case "$arg" in

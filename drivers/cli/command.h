@@ -20,5 +20,8 @@ struct KinectOptions;  // kinect_session.h
 // `kinect record`, under `kinect` and sharing its options (kinect_record_command.cpp).
 void add_kinect_record(CLI::App& kinect, const std::shared_ptr<KinectOptions>& options,
                        int& exit_code);
+// `kinect mimic`, the same way (kinect_mimic_command.cpp).
+void add_kinect_mimic(CLI::App& kinect, const std::shared_ptr<KinectOptions>& options,
+                      int& exit_code);
 
 }  // namespace puppet::drivers::cli

@@ -1,5 +1,5 @@
 // `puppet-run kinect ...`: list, info, tilt, led, accel, record-depth, snapshot, stream (and
-// record, in kinect_record_command.cpp).
+// record and mimic, in kinect_record_command.cpp and kinect_mimic_command.cpp).
 // Reference: docs/drivers/kinect.md ("puppet-run kinect").
 #include <cstdio>
 #include <memory>
@@ -282,6 +282,7 @@ void add_kinect(CLI::App& app, int& exit_code) {
   record->callback(run([stream](KinectSession& s) { run_record(s, *stream); }));
 
   add_kinect_record(*kinect, options, exit_code);
+  add_kinect_mimic(*kinect, options, exit_code);
 
   auto* snapshot = kinect->add_subcommand("snapshot", "save one depth frame as a colour PNG");
   snapshot->add_option("FILE", stream->file, "output .png")->required();

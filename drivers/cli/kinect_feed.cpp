@@ -23,7 +23,8 @@ void KinectFeed::finish(const LiveResult& r) const {
               static_cast<unsigned long long>(stats_.assembler.frames_dropped),
               static_cast<unsigned long long>(stats_.dropped_slow_consumer),
               static_cast<unsigned long long>(stats_.assembler.lost));
-  if (r.interrupted) return;
+  // Stopped by Ctrl-C, a frame limit or a take that was done: the sensor was still sending.
+  if (r.interrupted || !r.feed_ended) return;
   const io::SimulatedSensorFrames* simulated = session_.simulated_depth();
   if (simulated && !simulated->error().empty()) throw KinectCliError(kError, simulated->error());
   // The simulated camera's traffic ends with its file: the run's normal end.

@@ -23,7 +23,8 @@ class KinectFeed {
   // Stops the sensor (the LED and motor left as they were); call after the loop.
   void stop();
   // After stop(): the sensor's counts on stdout, then how the loop ended. Returns when it was
-  // interrupted or the simulated camera's file ended (and says what was sent); throws
+  // stopped before the feed ended (Ctrl-C, a frame limit, a finished take) or the simulated
+  // camera's file ended (and says what was sent); throws
   // KinectCliError for an unplugged sensor (kUnplugged) or any other end (kError).
   void finish(const LiveResult& r) const;
 

@@ -7,64 +7,32 @@
 // unplug or Ctrl-C). Reference: docs/cli.md ("puppet-run kinect record").
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "command.h"
-#include "core/files.h"
-#include "interrupt.h"
-#include "io/tracker_session.h"
-#include "kinect_feed.h"
-#include "live_loop.h"
-#include "model/joint_sets.h"
-#include "recording/recording_checks.h"
+#include "kinect_take.h"
 #include "recording/recording_format.h"
 
 namespace puppet::drivers::cli {
 namespace {
 
 struct TakeArgs {
-  std::string out, tracker, label, seconds, countdown = "3", simulate;
-  double mm_per_count = formats::kMsrMillimetresPerCount;
+  std::string out, tracker, label, seconds, countdown = "3";
+  SimulateArgs simulate;
 };
 
-// A number of seconds from the command line: finite, at most a day, above 0 (or 0 when
-// `zero_ok`); std::invalid_argument naming the option otherwise, so it ends with exit 1.
-double parse_seconds(const char* option, const std::string& text, bool zero_ok) {
-  char* end = nullptr;
-  const double v = text.empty() ? NAN : std::strtod(text.c_str(), &end);
-  if (!std::isfinite(v) || end != text.c_str() + text.size() || v < 0 || (v == 0 && !zero_ok) ||
-      v > 86400) {
-    throw std::invalid_argument(std::string(option) + " " + text + ": give a number of seconds " +
-                                (zero_ok ? "from 0" : "above 0") + " to 86400");
-  }
-  return v;
-}
-
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 // The loop's frames after the countdown as the take's user frames, times from the take's
-// first frame; the countdown announced on stderr once a second.
+// first frame (the host clock's at each frame's assembly).
 class TakeRecorder : public TrackedFrameSink {
  public:
-  TakeRecorder(std::uint64_t countdown_frames, double fps, const std::string& label)
-      : countdown_(countdown_frames),
-        fps_(static_cast<std::uint64_t>(std::lround(fps))),
-        label_(label) {}
+  TakeRecorder(const Countdown& countdown, const std::string& label)
+      : countdown_(countdown), label_(label) {}
 
-  void take(const puppet_user_frame& user, std::uint64_t number, double time_s) override {
-    if (number < countdown_) {
-      const std::uint64_t left = countdown_ - number;
-      if (number == 0 || left % fps_ == 0) {
-        std::fprintf(stderr, "puppet-run: recording in %llu s\n",
-                     static_cast<unsigned long long>((left + fps_ - 1) / fps_));
-      }
-      return;
-    }
+  void take(const puppet_user_frame& user, std::uint64_t number, std::uint64_t,
+            double time_s) override {
+    if (countdown_.running(number)) return;
     if (frames.empty()) {
       start_ = time_s;
       std::fprintf(stderr, "puppet-run: recording%s%s (Ctrl-C stops)\n", label_.empty() ? "" : " ",
@@ -78,64 +46,29 @@ class TakeRecorder : public TrackedFrameSink {
   std::vector<formats::UserFrame> frames;
 
  private:
-  std::uint64_t countdown_, fps_;
+  const Countdown& countdown_;
   std::string label_;
   double start_ = 0;
 };
 
-void print_take(const formats::Recording& r, const std::string& path, double countdown_s,
-                std::uint64_t countdown_frames) {
-  const io::UserCounts users = io::count_users(r);
-  std::printf(
-      "%s: %zu frames, %.2f s, after a %g s countdown (%llu frames not recorded); a user in "
-      "%zu, %.1f joints tracked per frame\n",
-      path.c_str(), r.frames.size(), r.frames.back().time_s, countdown_s,
-      static_cast<unsigned long long>(countdown_frames), users.present,
-      users.tracked_per_frame(r.frames.size()));
-  for (const formats::Segment& s : r.segments) {
-    std::printf("segment \"%s\": frames %zu to %zu\n", s.label.c_str(), s.first_frame,
-                s.last_frame);
-  }
-}
-
 void record_take(const KinectOptions& k, const TakeArgs& a) {
   // Everything that can be refused is refused before the sensor starts.
-  if (!ends_with(a.out, ".rec")) {
-    throw std::invalid_argument(a.out + ": kinect record writes a user recording (.rec)");
-  }
+  check_take_output(a.out, a.label, "kinect record");
   const double countdown_s = parse_seconds("--countdown", a.countdown, true);
   const double take_s = a.seconds.empty() ? 0 : parse_seconds("--seconds", a.seconds, false);
-  if (const std::string p = formats::recording_rules::segment_problem({a.label, 0, 0}, 1);
-      !p.empty()) {
-    throw std::invalid_argument("--label: " + p);  // refused now, not after the take
-  }
-  formats::check_writable(a.out);
-  io::TrackerSession tracker(a.tracker);
-  KinectFeed kinect(k);
+  KinectTake kinect(k, a.tracker);
 
-  const double fps = kinect.feed().nominal_fps();
-  const auto countdown = static_cast<std::uint64_t>(std::lround(countdown_s * fps));
+  const double fps = kinect.fps();
+  const Countdown countdown(countdown_s, fps);
   LiveOptions options;
   if (take_s > 0) {
     const auto take = static_cast<std::uint64_t>(std::max(1L, std::lround(take_s * fps)));
-    options.max_frames = countdown + take;
+    options.max_frames = countdown.frames() + take;
   }
-  TakeRecorder recorder(countdown, fps, a.label);
-  LiveResult r;
-  {
-    const InterruptGuard interrupt;
-    r = run_tracked_loop(kinect.feed(), tracker, recorder, options, interrupt.flag());
-  }
-  kinect.stop();
+  TakeRecorder recorder(countdown, a.label);
+  const LiveResult r = kinect.run(recorder, options);
 
-  formats::Recording take;
-  take.joints = formats::kinect_v1();
-  take.metadata["source"] = k.simulate_depth.empty()
-                                ? (k.simulate ? "simulated Kinect" : "Kinect v1")
-                                : "simulated Kinect playing " + k.simulate_depth;
-  take.metadata["tracker"] = a.tracker;
-  take.metadata["fps_nominal"] = std::to_string(fps);
-  take.frames = std::move(recorder.frames);
+  formats::Recording take = kinect.recording(std::move(recorder.frames));
   if (!take.frames.empty()) {
     if (!a.label.empty()) take.segments.push_back({a.label, 0, take.frames.size() - 1});
     formats::write_recording(a.out, take);  // a stop at any point leaves the file whole
@@ -143,7 +76,7 @@ void record_take(const KinectOptions& k, const TakeArgs& a) {
       std::fprintf(stderr, "puppet-run: interrupted after %zu frames recorded; %s written\n",
                    take.frames.size(), a.out.c_str());
     }
-    print_take(take, a.out, countdown_s, countdown);
+    print_take(take, a.out, countdown);
   }
   kinect.finish(r);  // the sensor's counts; an unplug ends with its exit code
   if (take.frames.empty()) {
@@ -167,17 +100,9 @@ void add_kinect_record(CLI::App& kinect, const std::shared_ptr<KinectOptions>& o
                      "stop after N seconds of recording (default: Ctrl-C)");
   record->add_option("--countdown", args->countdown,
                      "seconds of countdown before recording starts (default 3; 0 none)");
-  record->add_option("--simulate", args->simulate,
-                     "a simulated Kinect whose USB traffic plays this depth file");
-  record->add_option("--mm-per-count", args->mm_per_count, "MSR depth maps' millimetres per count")
-      ->check(CLI::Range(0.1, 100.0));
+  args->simulate.add_to(*record);
   record->callback([args, options, &exit_code] {
-    KinectOptions k = *options;
-    if (!args->simulate.empty()) {
-      k.simulate = true;
-      k.simulate_depth = args->simulate;
-      k.mm_per_count = args->mm_per_count;
-    }
+    const KinectOptions k = args->simulate.apply(*options);
     exit_code = exit_code_of("puppet-run kinect", [&] { record_take(k, *args); });
   });
 }

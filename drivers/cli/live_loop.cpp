@@ -23,7 +23,8 @@ int tracked(const puppet_user_frame& user) {
 class CharacterSink : public TrackedFrameSink {
  public:
   CharacterSink(CharacterRun& run, int steps) : run_(run), steps_(steps) {}
-  void take(const puppet_user_frame& user, std::uint64_t number, double time_s) override {
+  void take(const puppet_user_frame& user, std::uint64_t number, std::uint64_t,
+            double time_s) override {
     for (int s = 0; s < steps_; ++s) run_.step(user);
     run_.emit(static_cast<std::uint32_t>(number), time_s);
   }
@@ -59,11 +60,12 @@ LiveResult run_tracked_loop(io::DepthFeed& feed, io::TrackerSession& tracker,
   Clock::duration tracking{};
   Clock::time_point first{};
   double first_time = 0, last_time = 0;
-  while (!stop && (options.max_frames == 0 || r.frames < options.max_frames)) {
+  while (!stop && !sink.done() && (options.max_frames == 0 || r.frames < options.max_frames)) {
     // A short wait keeps Ctrl-C responsive while a sensor waits for its device.
     const io::SourceStatus got = feed.next(depth, std::chrono::milliseconds(200));
     if (got == io::SourceStatus::Timeout) continue;
     if (got == io::SourceStatus::Ended) {
+      r.feed_ended = true;
       r.end_reason = feed.end_reason();
       break;
     }
@@ -79,12 +81,12 @@ LiveResult run_tracked_loop(io::DepthFeed& feed, io::TrackerSession& tracker,
     const auto start = Clock::now();
     const puppet_user_frame user = tracker.step(depth);
     tracking += Clock::now() - start;
-    sink.take(user, r.frames, t);
+    r.dropped += depth.dropped_before;
+    sink.take(user, r.frames, r.frames + r.dropped, t);
 
     const int joints = user.user_present ? tracked(user) : 0;
     r.with_user += user.user_present ? 1 : 0;
     r.tracked_joints += static_cast<std::uint64_t>(joints);
-    r.dropped += depth.dropped_before;
     ++r.frames;
     status.update(r.frames, joints, sink.status(), r.dropped);
   }

@@ -25,8 +25,14 @@ class TrackedFrameSink {
  public:
   virtual ~TrackedFrameSink() = default;
   // Depth frame `number` (from 0) of the feed, `time_s` after its first frame (never less
-  // than the frame before's), and the user the tracker found in it.
-  virtual void take(const puppet_user_frame& user, std::uint64_t number, double time_s) = 0;
+  // than the frame before's), and the user the tracker found in it. `slot` is the frame's
+  // place on the feed's own frame clock: `number` plus every frame the feed lost before it
+  // (a sensor's frames come 1 / nominal_fps apart, so slot / fps is a time without the host
+  // clock's jitter).
+  virtual void take(const puppet_user_frame& user, std::uint64_t number, std::uint64_t slot,
+                    double time_s) = 0;
+  // True when the sink wants no more frames: the loop ends as at the feed's end.
+  virtual bool done() const { return false; }
   // After the last frame, interrupted or not: an interrupted run ends as a finished one.
   virtual void finish() = 0;
   // What the status line shows in its class column ("" for none).
@@ -41,7 +47,9 @@ struct LiveResult {
   int steps_per_frame = 1;
   double tracker_ms = 0;  // puppet_tracker_step alone, per frame
   bool interrupted = false;
-  std::string end_reason;  // why the feed ended; "" when stopped first
+  bool feed_ended = false;  // the feed had no more frames (not stopped by Ctrl-C, a frame
+                            // limit or the sink)
+  std::string end_reason;   // why the feed ended
 };
 
 // The runtime steps at the model's rate (30 fps): a feed at a lower nominal rate (MSR

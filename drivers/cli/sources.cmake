@@ -3,7 +3,11 @@ target_sources(puppet-run PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/kinect_command.cpp
   ${CMAKE_CURRENT_LIST_DIR}/kinect_session.cpp
   ${CMAKE_CURRENT_LIST_DIR}/kinect_feed.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/kinect_take.cpp
   ${CMAKE_CURRENT_LIST_DIR}/kinect_record_command.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/kinect_mimic_command.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stick_figure.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mimic_view.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runtime_frames.cpp
   ${CMAKE_CURRENT_LIST_DIR}/check_command.cpp
@@ -16,3 +20,6 @@ target_sources(puppet-run PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/status_line.cpp
   ${CMAKE_CURRENT_LIST_DIR}/run_command.cpp
 )
+if(PUPPET_SANITIZE)
+  target_sources(puppet-run PRIVATE ${CMAKE_CURRENT_LIST_DIR}/sanitizer_defaults.cpp)
+endif()

@@ -47,3 +47,18 @@ add_dependencies(test_cli_match puppet-train)
 # The quick start's pipeline on the project's own sample, checked as a person would check it.
 puppet_add_test(test_sample_pipeline SOURCES test_sample_pipeline.cpp cli_runner.cpp LIBS puppet_formats)
 add_dependencies(test_sample_pipeline puppet-make-sample puppet-train puppet-run)
+# puppet-run kinect mimic CHARACTER#CLIP --simulate DEPTH: the take on the sensor's frame clock,
+# exactly the clip's length, its segments and labels, cut takes, refusals, and puppet-train fit
+# on a project whose [[pair]] is the take (its classes from mimic and `kinect record --label`).
+puppet_add_test(test_cli_kinect_mimic SOURCES test_cli_kinect_mimic.cpp mimic_inputs.cpp
+                cli_runner.cpp tiny_tracker.cpp
+                LIBS puppet_training_fixtures LABELS drivers REALDATA)
+# The same under Xvfb: the window path, its --screenshot read back with SDL.
+puppet_add_test(test_cli_kinect_mimic_window SOURCES test_cli_kinect_mimic_window.cpp
+                mimic_inputs.cpp cli_runner.cpp tiny_tracker.cpp
+                LIBS puppet_training_fixtures PkgConfig::SDL2 LABELS drivers REALDATA)
+foreach(t test_cli_kinect_mimic test_cli_kinect_mimic_window)
+  target_compile_definitions(${t} PRIVATE
+    PUPPET_TINY_TRACKER_RECIPE="${PROJECT_SOURCE_DIR}/models/tracker/tiny.toml")
+  add_dependencies(${t} puppet-run puppet-train)
+endforeach()

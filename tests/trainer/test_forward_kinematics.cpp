@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "model/world_pose.h"
 #include "skeleton/eigen_view.h"
 #include "skeleton/forward_kinematics.h"
 
@@ -34,4 +35,33 @@ TEST_CASE("a rotation at the shoulder swings everything below it") {
   CHECK((p1.position[3] - Eigen::Vector3d(110, 1550, 20)).norm() < 1e-9);
   CHECK(p1.rotation[3].isApprox(trainer::to_eigen(m.rotation(1, 1))));
   CHECK_THROWS_AS(trainer::forward_kinematics(s, m, 2), std::out_of_range);
+}
+
+// puppet-run draws clips with formats' own chain (no Eigen there): it must place every joint
+// where the trainer's does, on a clip that rotates and moves every joint.
+TEST_CASE("formats::world_pose is the trainer's chain without Eigen") {
+  formats::Skeleton s = arm();
+  s.joints[2].rest_rotation = formats::axis_angle({0, 1, 0}, 0.3);
+  formats::Motion m = formats::Motion::rest_pose(s, 5, 30);
+  for (std::size_t f = 0; f < 5; ++f) {
+    const double a = 0.2 + 0.35 * static_cast<double>(f);
+    m.translation(f, 0) = {5.0 * static_cast<double>(f), 1000, -3};
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      const Vec3 axis = formats::rotate(formats::axis_angle({1, 0, 0}, a), {0, 0.6, 0.8});
+      m.rotation(f, j) = formats::axis_angle(axis, a * static_cast<double>(j + 1));
+    }
+    const trainer::Pose expected = trainer::forward_kinematics(s, m, f);
+    const formats::WorldPose got = formats::world_pose(s, m, f);
+    REQUIRE(got.position.size() == s.size());
+    REQUIRE(got.rotation.size() == s.size());
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      INFO("frame " << f << " joint " << j);
+      CHECK((trainer::to_eigen(got.position[j]) - expected.position[j]).norm() < 1e-9);
+      CHECK(trainer::to_eigen(got.rotation[j]).angularDistance(expected.rotation[j]) < 1e-9);
+    }
+  }
+  CHECK_THROWS_AS(formats::world_pose(s, m, 5), std::out_of_range);
+  formats::Motion other = m;
+  other.joint_count = 3;
+  CHECK_THROWS_AS(formats::world_pose(s, other, 0), std::invalid_argument);
 }
