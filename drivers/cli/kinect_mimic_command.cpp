@@ -301,8 +301,8 @@ void mimic_take(const KinectOptions& k, const MimicArgs& a) {
   if (recorder.screenshot_taken()) {
     std::printf("screenshot: %s\n", a.screenshot.c_str());
   } else if (!a.screenshot.empty()) {
-    std::fprintf(stderr, "puppet-run: --screenshot %s: no picture was drawn\n",
-                 a.screenshot.c_str());
+    std::fprintf(stderr, "puppet-run: --screenshot %s: not saved (%s)\n", a.screenshot.c_str(),
+                 screenshot_at ? "the take ended before its time" : "no picture was drawn");
   }
   kinect.finish(r);  // the sensor's counts; an unplug ends with its exit code
   if (take.frames.empty()) {

@@ -44,7 +44,7 @@ class VirtualDisplay {
         ::execv(kXvfb, const_cast<char* const*>(argv));
         std::_Exit(127);
       }
-      for (int i = 0; i < 100 && !fs::exists(socket); ++i) {
+      for (int i = 0; i < 200 && !fs::exists(socket); ++i) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       }
       if (fs::exists(socket)) return;
