@@ -34,7 +34,8 @@ void KinectFeed::finish(const LiveResult& r) const {
     std::printf("simulated Kinect: the cable went back in, the stream resumed %.2f s later\n",
                 std::chrono::duration<double>(r.resumed_at - *replug).count());
   }
-  if (r.interrupted) return;
+  // Stopped by Ctrl-C, a frame limit or a take that was done: the sensor was still sending.
+  if (r.interrupted || !r.feed_ended) return;
   const io::SimulatedSensorFrames* simulated = session_.simulated_depth();
   if (simulated && !simulated->error().empty()) throw KinectCliError(kError, simulated->error());
   // The simulated camera's traffic ends with its file: the run's normal end.

@@ -23,9 +23,10 @@ class KinectFeed {
   // Stops the sensor (the LED and motor left as they were); call after the loop.
   void stop();
   // After stop(): the sensor's counts on stdout, then how the loop ended. Returns when it was
-  // interrupted or the simulated camera's file ended (and says what was sent); throws
-  // KinectCliError for any other end (kError). An unplug ends nothing: the source waits for
-  // the sensor to come back (the loop sends nobody meanwhile).
+  // stopped before the feed ended (Ctrl-C, a frame limit, a finished take) or the simulated
+  // camera's file ended (and says what was sent); throws KinectCliError for any other end
+  // (kError). An unplug ends nothing: the source waits for the sensor to come back (the loop
+  // sends nobody meanwhile).
   void finish(const LiveResult& r) const;
 
  private:

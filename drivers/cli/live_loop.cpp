@@ -23,7 +23,8 @@ int tracked(const puppet_user_frame& user) {
 class CharacterSink : public TrackedFrameSink {
  public:
   CharacterSink(CharacterRun& run, int steps) : run_(run), steps_(steps) {}
-  void take(const puppet_user_frame& user, std::uint64_t number, double time_s) override {
+  void take(const puppet_user_frame& user, std::uint64_t number, std::uint64_t,
+            double time_s) override {
     for (int s = 0; s < steps_; ++s) run_.step(user);
     run_.emit(static_cast<std::uint32_t>(number), time_s);
   }
@@ -73,14 +74,17 @@ LiveResult run_tracked_loop(io::DepthFeed& feed, io::TrackerSession& tracker,
   Clock::time_point last_out{};  // when the last output frame was due (live feeds)
   Clock::time_point last_depth{};
   double first_time = 0, last_time = 0;
-  std::uint64_t out = 0;  // output frames so far
+  std::uint64_t out = 0;   // output frames so far
+  std::uint64_t slot = 0;  // the next frame's place on the feed's frame clock
   bool quiet = false;
-  const auto room_for = [&] { return options.max_frames == 0 || out < options.max_frames; };
+  const auto room_for = [&] {
+    return !sink.done() && (options.max_frames == 0 || out < options.max_frames);
+  };
   // Nobody out as output frame `out`, one period after the last one.
   const auto send_nobody = [&] {
     last_time += period_s;
     last_out += period;
-    sink.take(nobody, out++, last_time - first_time);
+    sink.take(nobody, out++, slot++, last_time - first_time);
     ++r.quiet_frames;
     status.update(out, 0, sink.status(), r.dropped);
   };
@@ -104,6 +108,7 @@ LiveResult run_tracked_loop(io::DepthFeed& feed, io::TrackerSession& tracker,
         const auto missed = static_cast<std::uint64_t>((now - last_out) / period);
         if (missed > 1) {
           sink.lost(nobody, missed - 1);
+          slot += missed - 1;
           last_time += static_cast<double>(missed - 1) * period_s;
           last_out += static_cast<Clock::rep>(missed - 1) * period;
         }
@@ -113,6 +118,7 @@ LiveResult run_tracked_loop(io::DepthFeed& feed, io::TrackerSession& tracker,
       continue;
     }
     if (got == io::SourceStatus::Ended) {
+      r.feed_ended = true;
       r.end_reason = feed.end_reason();
       break;
     }
@@ -134,14 +140,15 @@ LiveResult run_tracked_loop(io::DepthFeed& feed, io::TrackerSession& tracker,
     const puppet_user_frame user = tracker.step(depth);
     tracking += Clock::now() - start;
     if (depth.dropped_before > 0 && out > 0) sink.lost(user, depth.dropped_before);
-    sink.take(user, out++, t);
+    r.dropped += depth.dropped_before;
+    slot += depth.dropped_before;
+    sink.take(user, out++, slot++, t);
     last_out = Clock::now();
     quiet = false;
 
     const int joints = user.user_present ? tracked(user) : 0;
     r.with_user += user.user_present ? 1 : 0;
     r.tracked_joints += static_cast<std::uint64_t>(joints);
-    r.dropped += depth.dropped_before;
     ++r.frames;
     status.update(out, joints, sink.status(), r.dropped);
   }
