@@ -4,6 +4,10 @@ project(puppet VERSION 0.1.0 LANGUAGES C CXX)
 # One build for everything. PUPPET_RUNTIME_ONLY builds the dependency-free runtime
 # alone (boards, cross toolchains): no desktop library is searched for or needed.
 option(PUPPET_RUNTIME_ONLY "Build only the fixed-point runtime" OFF)
+# With PUPPET_RUNTIME_ONLY: also the deployed side a kiosk runs, puppet-run (the live loop:
+# formats, drivers), without the trainer and its libraries (Eigen, Ceres, libsvm). A board's
+# build: scripts/cross.sh builds it for aarch64 (docs/deploy.md, "A kiosk").
+option(PUPPET_LIVE_LOOP "With PUPPET_RUNTIME_ONLY, also build puppet-run (formats, drivers)" OFF)
 option(PUPPET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PUPPET_BUILD_TESTS "Build the Catch2 tests" ON)
 # Bare metal (toolchains/cortex-m*.cmake): the runtime and the example firmware; the tests
@@ -43,6 +47,10 @@ if(NOT PUPPET_RUNTIME_ONLY)
   add_subdirectory(trainer)
   add_subdirectory(drivers)
   add_subdirectory(models)
+elseif(PUPPET_LIVE_LOOP AND NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  include(PuppetLiveDependencies)
+  add_subdirectory(formats)
+  add_subdirectory(drivers)
 endif()
 
 if(PUPPET_BUILD_TESTS)

@@ -66,3 +66,12 @@ target_compile_options(puppet-run PRIVATE -O1)
 
 add_executable(puppet-bench-depth bench/bench_depth_assembly.cpp)
 target_link_libraries(puppet-bench-depth PRIVATE puppet_kinect puppet_desktop_options)
+
+# A kiosk's files (docs/deploy.md, "A kiosk"): `cmake --install BUILD --component kiosk
+# --prefix STAGE` stages puppet-run and, under share/puppet/kiosk, the udev rules and the
+# systemd unit with its environment file, to copy to the board's /opt/puppet.
+include(GNUInstallDirs)
+install(TARGETS puppet-run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT kiosk)
+install(FILES udev/51-puppet-kinect.rules udev/52-puppet-kiosk.rules
+              systemd/puppet-kiosk.service systemd/puppet-kiosk.env
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/puppet/kiosk COMPONENT kiosk)

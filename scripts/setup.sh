@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package puppet needs, only when it is missing.
 #   scripts/setup.sh           desktop build: trainer, drivers, tests
-#   scripts/setup.sh --cross   adds the cross toolchains and emulators (issue: toolchains)
+#   scripts/setup.sh --cross   adds the cross toolchains and emulators (issue: toolchains), and
+#                              the arm64 libraries puppet-run links (Debian multiarch: arm64 added)
 #   scripts/setup.sh --fuzz    adds clang and its fuzzer runtime
 #   scripts/setup.sh --bench   adds valgrind (scripts/bench.sh counts instructions with it)
 # Idempotent and non-interactive; safe to run on every build.
@@ -19,10 +20,17 @@ for arg in "$@"; do
   case "$arg" in
     --cross) packages+=(g++-aarch64-linux-gnu g++-arm-linux-gnueabihf gcc-arm-none-eabi
                         libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev qemu-user qemu-system-arm
-                        valgrind) ;;
+                        valgrind
+                        # The live loop (puppet-run) cross-built for aarch64 (scripts/cross.sh):
+                        # the arm64 builds of the libraries it links and of the headers that
+                        # come with a library; the cross pkg-config (aarch64-linux-gnu-pkg-config).
+                        # CLI11 and nlohmann-json are headers for every architecture (above).
+                        # cairo (PNG snapshots) is left out: 81 arm64 packages.
+                        pkgconf:arm64 libusb-1.0-0-dev:arm64 zlib1g-dev:arm64
+                        libtomlplusplus-dev:arm64 libtinygltf-dev:arm64) ;;
     --fuzz)  packages+=(clang libclang-rt-14-dev) ;;
     --bench) packages+=(valgrind) ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -50,5 +58,12 @@ fi
 
 echo "setup: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
+# A package of another architecture (name:arch) needs that architecture known to dpkg, and
+# then apt's lists for it (the update below).
+for p in "${missing[@]}"; do
+  if [[ $p == *:* ]] && ! dpkg --print-foreign-architectures | grep -qx "${p##*:}"; then
+    "${sudo[@]}" dpkg --add-architecture "${p##*:}"
+  fi
+done
 "${sudo[@]}" apt-get update -qq
 "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
