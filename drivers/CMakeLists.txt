@@ -76,3 +76,12 @@ add_executable(puppet-bench-live bench/bench_live_latency.cpp cli/character_run.
 target_include_directories(puppet-bench-live PRIVATE cli)
 target_link_libraries(puppet-bench-live PRIVATE puppet_driver_io puppet_formats puppet_runtime
                                                 puppet_desktop_options)
+
+# A kiosk's files (docs/deploy.md, "A kiosk"): `cmake --install BUILD --component kiosk
+# --prefix STAGE` stages puppet-run and, under share/puppet/kiosk, the udev rules and the
+# systemd unit with its environment file, to copy to the board's /opt/puppet.
+include(GNUInstallDirs)
+install(TARGETS puppet-run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT kiosk)
+install(FILES udev/51-puppet-kinect.rules udev/52-puppet-kiosk.rules
+              systemd/puppet-kiosk.service systemd/puppet-kiosk.env
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/puppet/kiosk COMPONENT kiosk)
