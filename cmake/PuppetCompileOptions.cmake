@@ -25,3 +25,10 @@ endif()
 # Desktop code (formats, trainer, drivers, tests) takes both.
 add_library(puppet_desktop_options INTERFACE)
 target_link_libraries(puppet_desktop_options INTERFACE puppet_warnings puppet_sanitizers)
+# A fuzzing build (tests/fuzz, clang) instruments the desktop code for libFuzzer's coverage
+# feedback too: without it a fuzzer sees only the edges of its own target file and mutates
+# blind to the reader's branches. No fuzzer runtime is linked by this; only the fuzz targets
+# link it (-fsanitize=fuzzer).
+if(PUPPET_FUZZ)
+  target_compile_options(puppet_desktop_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()

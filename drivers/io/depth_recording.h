@@ -67,8 +67,14 @@ class DepthRecordingReader {
   Read read_record(char& type, std::string& payload);
   [[noreturn]] void fail(std::uint64_t at, const std::string& reason) const;
 
+  // Closes the file however the reader ends, a constructor that refuses the file included
+  // (its destructor does not run then: a plain FILE* leaked a descriptor per refused file).
+  struct CloseFile {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+
   std::string path_;
-  std::FILE* file_ = nullptr;
+  std::unique_ptr<std::FILE, CloseFile> file_;
   std::uint64_t size_ = 0;
   std::uint64_t offset_ = 0;
   DepthRecordingInfo info_;

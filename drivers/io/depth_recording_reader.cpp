@@ -41,15 +41,15 @@ struct Cursor {
 }  // namespace
 
 DepthRecordingReader::DepthRecordingReader(const std::string& path) : path_(path) {
-  file_ = std::fopen(path.c_str(), "rb");
+  file_.reset(std::fopen(path.c_str(), "rb"));
   if (!file_) fail(0, "cannot open");
-  if (std::fseek(file_, 0, SEEK_END) == 0) {
-    const long end = std::ftell(file_);
+  if (std::fseek(file_.get(), 0, SEEK_END) == 0) {
+    const long end = std::ftell(file_.get());
     size_ = end > 0 ? static_cast<std::uint64_t>(end) : 0;
   }
-  std::rewind(file_);
+  std::rewind(file_.get());
   char signature[sizeof kDepthRecordingSignature];
-  if (std::fread(signature, 1, sizeof signature, file_) != sizeof signature) {
+  if (std::fread(signature, 1, sizeof signature, file_.get()) != sizeof signature) {
     fail(0, "file ends inside the signature: not a depth recording");
   }
   if (std::memcmp(signature, kDepthRecordingSignature, sizeof signature) != 0) {
@@ -83,9 +83,7 @@ DepthRecordingReader::DepthRecordingReader(const std::string& path) : path_(path
   info_.to_mm.source = static_cast<kinect::DepthToMm::Source>(source);
 }
 
-DepthRecordingReader::~DepthRecordingReader() {
-  if (file_) std::fclose(file_);
-}
+DepthRecordingReader::~DepthRecordingReader() = default;
 
 void DepthRecordingReader::fail(std::uint64_t at, const std::string& reason) const {
   throw formats::FormatError(formats::Location::at_byte(path_, static_cast<std::size_t>(at)),
@@ -96,10 +94,11 @@ DepthRecordingReader::Read DepthRecordingReader::read_record(char& type, std::st
   const std::uint64_t start = offset_;
   if (start == size_) return Read::End;
   unsigned char length_bytes[4];
-  if (size_ - start < 4 || std::fread(length_bytes, 1, 4, file_) != 4) return Read::Cut;
-  const std::uint64_t body_length = bytes::load_uint(
-      std::string_view(reinterpret_cast<const char*>(length_bytes), 4), 0, 4);
-  const std::size_t pixels = static_cast<std::size_t>(info_.width) * static_cast<std::size_t>(info_.height);
+  if (size_ - start < 4 || std::fread(length_bytes, 1, 4, file_.get()) != 4) return Read::Cut;
+  const std::uint64_t body_length =
+      bytes::load_uint(std::string_view(reinterpret_cast<const char*>(length_bytes), 4), 0, 4);
+  const std::size_t pixels =
+      static_cast<std::size_t>(info_.width) * static_cast<std::size_t>(info_.height);
   const std::uint64_t limit = info_.width > 0 ? 1 + kFrameFixedBytes + pixels * 2 : kMaxHeaderBody;
   if (body_length == 0 || body_length > (limit > kMaxHeaderBody ? limit : kMaxHeaderBody)) {
     // A length no record can have: damage, unless it is the garbage tail of a cut write.
@@ -109,8 +108,8 @@ DepthRecordingReader::Read DepthRecordingReader::read_record(char& type, std::st
   if (size_ - start < 4 + body_length + 4) return Read::Cut;
   std::string body(static_cast<std::size_t>(body_length), '\0');
   unsigned char crc_bytes[4];
-  if (std::fread(body.data(), 1, body.size(), file_) != body.size() ||
-      std::fread(crc_bytes, 1, 4, file_) != 4) {
+  if (std::fread(body.data(), 1, body.size(), file_.get()) != body.size() ||
+      std::fread(crc_bytes, 1, 4, file_.get()) != 4) {
     return Read::Cut;
   }
   const auto crc = static_cast<std::uint32_t>(
@@ -144,8 +143,10 @@ bool DepthRecordingReader::next(DepthFrame& frame) {
       return false;
     }
     if (type != kFrameRecord) continue;  // record types a later version adds are skipped
-    const std::size_t pixels = static_cast<std::size_t>(info_.width) * static_cast<std::size_t>(info_.height);
-    if (payload.size() != kFrameFixedBytes + pixels * 2) fail(start, "frame record has the wrong size");
+    const std::size_t pixels =
+        static_cast<std::size_t>(info_.width) * static_cast<std::size_t>(info_.height);
+    if (payload.size() != kFrameFixedBytes + pixels * 2)
+      fail(start, "frame record has the wrong size");
     Cursor c{payload};
     frame.width = info_.width;
     frame.height = info_.height;

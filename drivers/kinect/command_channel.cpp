@@ -10,7 +10,9 @@
 namespace puppet::drivers::kinect {
 namespace {
 
-std::uint16_t le16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | p[1] << 8); }
+std::uint16_t le16(const std::uint8_t* p) {
+  return static_cast<std::uint16_t>(p[0] | p[1] << 8);
+}
 
 void put_le16(std::vector<std::uint8_t>& out, std::uint16_t v) {
   out.push_back(static_cast<std::uint8_t>(v & 0xFF));
@@ -59,8 +61,8 @@ std::vector<std::uint8_t> CommandChannel::exchange(std::uint16_t command,
   std::uint8_t reply[kMaxReplyBytes];
   std::string last_problem = "no reply";
   while (true) {
-    const std::size_t got = camera_.control_in({kRequestTypeVendorIn, kRequestCommand, 0, 0},
-                                               reply, sizeof reply, kTransferTimeoutMs);
+    const std::size_t got = camera_.control_in({kRequestTypeVendorIn, kRequestCommand, 0, 0}, reply,
+                                               sizeof reply, kTransferTimeoutMs);
     if (got == 0 || got == sizeof reply) {
       ++stats_.polls_not_ready;  // not ready yet (a full buffer is treated the same way)
     } else if (got < kCommandHeaderBytes) {
@@ -71,8 +73,8 @@ std::vector<std::uint8_t> CommandChannel::exchange(std::uint16_t command,
       last_problem = "reply without the RB magic";
     } else if (le16(reply + 4) != command || le16(reply + 6) != tag) {
       ++stats_.replies_rejected;  // a stale reply to an earlier command
-      last_problem = "reply to command " + hex(le16(reply + 4)) + " tag " +
-                     std::to_string(le16(reply + 6));
+      last_problem =
+          "reply to command " + hex(le16(reply + 4)) + " tag " + std::to_string(le16(reply + 6));
     } else if (static_cast<std::size_t>(le16(reply + 2)) * 2 != got - kCommandHeaderBytes) {
       ++stats_.replies_rejected;
       last_problem = "reply length field disagrees with the bytes received";
@@ -80,11 +82,11 @@ std::vector<std::uint8_t> CommandChannel::exchange(std::uint16_t command,
       return std::vector<std::uint8_t>(reply + kCommandHeaderBytes, reply + got);
     }
     if (std::chrono::steady_clock::now() >= deadline) {
-      throw KinectError(KinectError::Kind::Timeout,
-                        "camera did not answer command " + hex(command) + " (tag " +
-                            std::to_string(tag) + "): " + last_problem);
+      throw KinectError(KinectError::Kind::Timeout, "camera did not answer command " +
+                                                        hex(command) + " (tag " +
+                                                        std::to_string(tag) + "): " + last_problem);
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(100));
+    if (poll_interval_.count() > 0) std::this_thread::sleep_for(poll_interval_);
   }
 }
 

@@ -14,8 +14,8 @@ namespace puppet::drivers::kinect {
 
 struct CommandStats {
   std::uint64_t commands = 0;
-  std::uint64_t polls_not_ready = 0;  // empty (or full-buffer) replies that meant "poll again"
-  std::uint64_t replies_rejected = 0; // wrong magic, command, tag or length: skipped
+  std::uint64_t polls_not_ready = 0;   // empty (or full-buffer) replies that meant "poll again"
+  std::uint64_t replies_rejected = 0;  // wrong magic, command, tag or length: skipped
 };
 
 class CommandChannel {
@@ -25,18 +25,23 @@ class CommandChannel {
   // One exchange; returns the reply payload. Throws KinectError(Timeout) when no valid reply
   // arrives in time, KinectError(Protocol) for a payload that cannot be sent, UsbError from
   // the transport.
-  std::vector<std::uint8_t> exchange(std::uint16_t command, const std::vector<std::uint16_t>& words,
-                                     std::chrono::milliseconds timeout = std::chrono::milliseconds(500));
+  std::vector<std::uint8_t> exchange(
+      std::uint16_t command, const std::vector<std::uint16_t>& words,
+      std::chrono::milliseconds timeout = std::chrono::milliseconds(500));
 
   std::uint16_t read_register(std::uint16_t reg);
   void write_register(std::uint16_t reg, std::uint16_t value);
 
   std::uint16_t next_tag() const { return tag_; }
+  // The pause between polls for a reply (default 100 us). Zero for a device that answers at
+  // once by construction (the control fuzz target, tests/fuzz), whose polls need no pause.
+  void set_poll_interval(std::chrono::microseconds interval) { poll_interval_ = interval; }
   const CommandStats& stats() const { return stats_; }
 
  private:
   usb::Device& camera_;
   std::uint16_t tag_;
+  std::chrono::microseconds poll_interval_{100};
   CommandStats stats_;
 };
 

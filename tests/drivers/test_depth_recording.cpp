@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -23,7 +24,8 @@ io::DepthFrame small_frame(std::uint64_t n) {
   f.host_time_s = 0.5 + static_cast<double>(n) / 30;
   f.dropped_before = n % 2;
   f.packets_lost_before = n * 3;
-  for (int i = 0; i < 48; ++i) f.raw.push_back(static_cast<std::uint16_t>((i * 97 + n * 13) % 2048));
+  for (int i = 0; i < 48; ++i)
+    f.raw.push_back(static_cast<std::uint16_t>((i * 97 + n * 13) % 2048));
   return f;
 }
 
@@ -141,7 +143,8 @@ TEST_CASE("a damaged record: an error in the middle, a cut at the end") {
     std::string other = bytes;
     other[0] = 'X';
     puppet::formats::write_file_atomic(dir + "/other.pdepth", other);
-    CHECK_THROWS_WITH(io::DepthRecordingReader(dir + "/other.pdepth"), Catch::Contains("signature"));
+    CHECK_THROWS_WITH(io::DepthRecordingReader(dir + "/other.pdepth"),
+                      Catch::Contains("signature"));
   }
 }
 
@@ -166,4 +169,31 @@ TEST_CASE("a full-size Kinect frame round-trips") {
   io::DepthFrame back;
   REQUIRE(r.next(back));
   CHECK(back.raw == f.raw);
+}
+
+// Found by fuzz_depth_recording (docs/fuzzing.md): a file the constructor refused kept its
+// descriptor open (the destructor of a half-built reader never runs), so a process that
+// looked at 20 000 wrong files could open no more.
+TEST_CASE("a refused depth recording leaves no file open") {
+  const std::string dir = puppet::test::scratch_dir("depth_recording_refused");
+  std::string bytes = write_small(dir + "/whole.pdepth", 1);
+  bytes[8 + 4 + 1] ^= 0x01;  // the header's version: its CRC no longer matches
+  puppet::formats::write_file_atomic(dir + "/refused.pdepth", bytes);
+  const auto open_files = [] {
+    return std::distance(std::filesystem::directory_iterator("/proc/self/fd"),
+                         std::filesystem::directory_iterator());
+  };
+  const auto before = open_files();
+  for (int i = 0; i < 50; ++i) {
+    try {
+      io::DepthRecordingReader r(dir + "/refused.pdepth");
+      FAIL("a damaged header was read");
+    } catch (const puppet::formats::FormatError& e) {
+      CHECK(e.where().has_byte);
+      CHECK(e.where().byte == 8);
+    }
+  }
+  CHECK_THROWS_WITH(io::DepthRecordingReader(dir + "/short.pdepth"),
+                    Catch::Contains("cannot open"));
+  CHECK(open_files() == before);
 }

@@ -13,6 +13,7 @@
 
 #include "puppet/puppet.h"
 #include "tiny_model.h"
+#include "xor_edits.h"
 
 namespace {
 
@@ -56,12 +57,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   run(puppet::test::ModelBytes(data, size), data, size);
 
   static const puppet::test::ModelBytes tiny = puppet::test::tiny_model();
-  puppet::test::ModelBytes edited = tiny;
-  for (std::size_t i = 0; i + 3 <= size; i += 3) {
-    const std::size_t at = (std::size_t{data[i]} | (std::size_t{data[i + 1]} << 8)) % edited.size();
-    edited[at] ^= data[i + 2];
-  }
-  puppet::test::reseal(edited);
-  run(edited, data, size);
+  run(puppet::fuzz::xor_edited(tiny, data, size), data, size);
   return 0;
 }

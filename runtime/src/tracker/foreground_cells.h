@@ -64,7 +64,8 @@ inline uint32_t quiet_cells(uint8_t* mask, uint8_t* age, uint32_t i, bool clear_
   const uint64_t both = top | bottom, cells = (both | both >> 8) & 0x0004000400040004ull;
   uint32_t flags = 0;
   for (uint32_t k = 0; k < kCount; ++k) {
-    flags |= static_cast<uint32_t>(cells >> (16 * k - 8 * k) << 1) & (kCellWasPerson << (8 * k));
+    flags |= static_cast<uint32_t>(cells >> (16 * k - 8 * k) << 1) &
+             (uint32_t{kCellWasPerson} << (8 * k));
   }
   return flags;
 }
