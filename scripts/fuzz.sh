@@ -14,7 +14,7 @@ all=(fuzz_bvh fuzz_gltf fuzz_recording fuzz_recording_csv fuzz_datasets fuzz_pro
 targets=()
 for arg in "$@"; do
   case "$arg" in
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
   esac
   t=fuzz_${arg#fuzz_}
   [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: no target '$arg' (${all[*]})" >&2; exit 2; }
