@@ -7,8 +7,14 @@
 #   io/      frames, sources, sinks (depth recordings, motion files, OSC, PNG snapshots)
 #   cli/     puppet-run's commands (and SDL2 for kinect mimic's window)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
-# puppet-run kinect mimic draws the clip in a window (Debian's libsdl2-dev).
-pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET GLOBAL sdl2)  # GLOBAL: tests read BMPs with it
+# puppet-run kinect mimic draws the clip in a window (Debian's libsdl2-dev; GLOBAL: tests read
+# BMPs with it). A board's live loop (PUPPET_RUNTIME_ONLY + PUPPET_LIVE_LOOP) may go without:
+# then mimic counts down in the terminal and refuses --screenshot (mimic_view_unavailable.cpp).
+if(PUPPET_RUNTIME_ONLY)
+  pkg_check_modules(SDL2 IMPORTED_TARGET GLOBAL sdl2)
+else()
+  pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET GLOBAL sdl2)
+endif()
 find_package(Threads REQUIRED)
 
 add_library(puppet_usb STATIC
@@ -60,7 +66,13 @@ target_link_libraries(puppet_driver_io PUBLIC puppet_kinect puppet_formats puppe
 add_executable(puppet-run cli/main.cpp)
 include(cli/sources.cmake OPTIONAL)
 target_link_libraries(puppet-run PRIVATE puppet_driver_io puppet_formats puppet_runtime
-                                         CLI11::CLI11 PkgConfig::SDL2 puppet_desktop_options)
+                                         CLI11::CLI11 puppet_desktop_options)
+if(SDL2_FOUND)
+  target_sources(puppet-run PRIVATE cli/mimic_view.cpp)
+  target_link_libraries(puppet-run PRIVATE PkgConfig::SDL2)
+else()
+  target_sources(puppet-run PRIVATE cli/mimic_view_unavailable.cpp)
+endif()
 target_compile_definitions(puppet-run PRIVATE PUPPET_VERSION="${PROJECT_VERSION}")
 # Its files parse arguments and call the libraries, where the work is done. CLI11 is
 # header-only, so each file compiles its parser code again: -O1 (after the build type's -O2)

@@ -9,7 +9,6 @@ target_sources(puppet-run PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/take_segments.cpp
   ${CMAKE_CURRENT_LIST_DIR}/kinect_mimic_command.cpp
   ${CMAKE_CURRENT_LIST_DIR}/stick_figure.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/mimic_view.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runtime_frames.cpp
   ${CMAKE_CURRENT_LIST_DIR}/check_command.cpp
