@@ -53,14 +53,13 @@ std::vector<io::TrackerInput> frames_of(const std::string& relative) {
 }
 
 // The nearer reading of a and b per pixel (0 is none); b shifted right by `shift` columns.
-io::TrackerInput nearer_of(const io::TrackerInput& a, const io::TrackerInput* b, int shift) {
+io::TrackerInput nearer_of(const io::TrackerInput& a, const io::TrackerInput& b, int shift) {
   io::TrackerInput out = a;
-  if (!b) return out;
   for (int row = 0; row < a.height; ++row) {
     for (int col = 0; col < a.width; ++col) {
       const int from = col - shift;
       if (from < 0) continue;
-      const std::uint16_t vb = b->pixels[static_cast<std::size_t>(row * b->width + from)];
+      const std::uint16_t vb = b.pixels[static_cast<std::size_t>(row * b.width + from)];
       std::uint16_t& v = out.pixels[static_cast<std::size_t>(row * a.width + col)];
       if (vb != 0 && (v == 0 || vb < v)) v = vb;
     }
@@ -87,8 +86,8 @@ std::string write_scene(const std::string& dir) {
     io::TrackerInput scene = empty;
     if (f >= kEmpty && f < kEmpty + kAlone) scene = person_a;
     if (f >= kEmpty + kAlone && f < kEmpty + kAlone + kBoth)
-      scene = nearer_of(person_a, &person_b, kShiftColumns);
-    if (f >= kFrames - kBack) scene = nearer_of(empty, &person_b, kShiftColumns);
+      scene = nearer_of(person_a, person_b, kShiftColumns);
+    if (f >= kFrames - kBack) scene = nearer_of(empty, person_b, kShiftColumns);
     io::DepthFrame frame;
     frame.width = drivers::kinect::kDepthWidth;
     frame.height = drivers::kinect::kDepthHeight;
