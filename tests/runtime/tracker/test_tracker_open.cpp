@@ -3,6 +3,7 @@
 // the message that says what and where. Truncations and random damage: test_tracker_damage.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -21,6 +22,15 @@ puppet_tracker_info info_of(const ModelBytes& bytes, puppet_status* status = nul
   const puppet_status s = puppet_tracker_check(bytes.data(), bytes.size(), &info);
   if (status) *status = s;
   return info;
+}
+
+// `contents` as a file whose header says format 1.`minor` (the version is outside the
+// checksum), checked.
+puppet_tracker_info info_as_minor(const TrackerContents& contents, std::uint8_t minor,
+                                  puppet_status* status) {
+  ModelBytes bytes = bytes_of(contents);
+  bytes[10] = minor;
+  return info_of(bytes, status);
 }
 
 // The message refusing the hand-built tracker with `damage` done to it, which must be a
@@ -96,15 +106,12 @@ TEST_CASE("a format 1.0 tracker opens, without joint flags") {
   // The header's version is outside the checksum: the same bytes said to be 1.0.
   TrackerContents c = hand_tracker();
   for (rtk::TrackerJoint& j : c.joints) j.flags = 0;
-  ModelBytes bytes = bytes_of(c);
-  bytes[10] = 0;
   puppet_status status;
-  puppet_tracker_info info = info_of(bytes, &status);
+  puppet_tracker_info info = info_as_minor(c, 0, &status);
   CHECK(status == PUPPET_OK);
   CHECK(info.format_minor == 0);
-  bytes = bytes_of(hand_tracker());  // legs and arms flagged, as the defaults have them
-  bytes[10] = 0;
-  info = info_of(bytes, &status);
+  // Legs and arms flagged, as the defaults have them.
+  info = info_as_minor(hand_tracker(), 0, &status);
   CHECK(status == PUPPET_ERROR_SECTION_CONTENT);
   CHECK(std::string(info.message) ==
         "section 2 (joints): joint 5: joint flags are format 1.1, the file says 1.0");
@@ -113,15 +120,11 @@ TEST_CASE("a format 1.0 tracker opens, without joint flags") {
 TEST_CASE("a format 1.1 tracker opens with the legs' flag, not with the arms' reach") {
   TrackerContents c = hand_tracker();
   for (rtk::TrackerJoint& j : c.joints) j.flags &= ~rtk::kJointWithinReach;
-  ModelBytes bytes = bytes_of(c);
-  bytes[10] = 1;
   puppet_status status;
-  puppet_tracker_info info = info_of(bytes, &status);
+  puppet_tracker_info info = info_as_minor(c, 1, &status);
   CHECK(status == PUPPET_OK);
   CHECK(info.format_minor == 1);
-  bytes = bytes_of(hand_tracker());
-  bytes[10] = 1;
-  info = info_of(bytes, &status);
+  info = info_as_minor(hand_tracker(), 1, &status);
   CHECK(status == PUPPET_ERROR_SECTION_CONTENT);
   CHECK(std::string(info.message) ==
         "section 2 (joints): joint 5: the within-reach flag is format 1.2, the file says 1.1");
